@@ -1,0 +1,1 @@
+# drivers/sim: the simulated bench's physical model (see drivers/sim/README.md)

@@ -1,0 +1,36 @@
+# libtriaxcal (target triaxcal_sdk, exported as triaxcal::sdk): the public SDK a plugin links.
+# Small and stable: core types, geometry, parameters, signal processing.
+file(GLOB sdk_sources CONFIGURE_DEPENDS src/core/*.cpp src/signal/*.cpp)
+add_library(triaxcal_sdk SHARED ${sdk_sources})
+add_library(triaxcal::sdk ALIAS triaxcal_sdk)
+target_include_directories(triaxcal_sdk PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_compile_features(triaxcal_sdk PUBLIC cxx_std_20)
+target_compile_definitions(triaxcal_sdk PUBLIC BOOST_DLL_USE_STD_FS)
+target_link_libraries(triaxcal_sdk PUBLIC Boost::headers PRIVATE Eigen3::Eigen)
+set_target_properties(triaxcal_sdk PROPERTIES OUTPUT_NAME triaxcal EXPORT_NAME sdk
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR})
+install(TARGETS triaxcal_sdk EXPORT triaxcal-targets
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/triaxcal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+# triaxcal_host: everything the host program does (registry, loaders, sequencer, record sets,
+# commands). Not part of the SDK; static, linked into the triaxcal executable and the tests.
+file(GLOB host_sources CONFIGURE_DEPENDS
+  src/registry/*.cpp src/procedure/*.cpp src/sequencer/*.cpp src/recordset/*.cpp src/cli/*.cpp)
+list(FILTER host_sources EXCLUDE REGEX ".*/cli/main\\.cpp$")
+add_library(triaxcal_host STATIC ${host_sources})
+target_include_directories(triaxcal_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(triaxcal_host PUBLIC triaxcal_sdk yaml-cpp nlohmann_json::nlohmann_json
+  Threads::Threads ${CMAKE_DL_LIBS} PRIVATE Eigen3::Eigen)
+target_compile_definitions(triaxcal_host PUBLIC
+  TRIAXCAL_VERSION="${PROJECT_VERSION}"
+  TRIAXCAL_PLUGIN_SUBDIR="${TRIAXCAL_PLUGIN_SUBDIR}"
+  TRIAXCAL_DATA_SUBDIR="${CMAKE_INSTALL_DATADIR}/triaxcal")
+
+add_executable(triaxcal src/cli/main.cpp)
+target_link_libraries(triaxcal PRIVATE triaxcal_host)
+install(TARGETS triaxcal RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,0 +1,17 @@
+#include "triaxcal/result.hpp"
+
+namespace triaxcal {
+
+const char* to_string(verdict v) {
+    switch (v) {
+        case verdict::not_set: return "not-set";
+        case verdict::pass: return "pass";
+        case verdict::inconclusive: return "inconclusive";
+        case verdict::fail: return "fail";
+        case verdict::aborted: return "aborted";
+        case verdict::error: return "error";
+    }
+    return "error";
+}
+
+}  // namespace triaxcal

@@ -1,0 +1,30 @@
+#pragma once
+/// Loading and complete validation of the input files. Every problem in a file is reported in
+/// one pass as `file:line:col: path: message` (a validation_error holding all diagnostics).
+#include <string>
+#include <vector>
+
+#include "procedure/model.hpp"
+#include "registry/registry.hpp"
+
+namespace triaxcal::procedure {
+
+dut_description load_dut(const std::string& file);
+/// Roles are checked against the registry's manifests (plugin exists, is an instrument that can
+/// fill the role, settings valid). No library is loaded.
+bench_description load_bench(const std::string& file, const registry::plugin_registry& plugins);
+/// Keys, types, ranges, the method and its parameters, mountings against the method's
+/// mounting_requirements, report formats. No library is loaded.
+procedure load_procedure(const std::string& file, const registry::plugin_registry& plugins);
+
+/// Bench-limit preflight: every sweep point against stroke, velocity, acceleration and frequency
+/// range. A point beyond a limit is a diagnostic (at the frequency's location) unless
+/// `p.excitation.clip`, in which case it is clipped to the limit and `note` says so.
+std::vector<excitation_point> preflight(const procedure& p, const bench_description& b,
+                                        std::vector<diagnostic>& diags);
+
+/// Parse from a string (for the fuzzer and tests); `file` is used in messages only.
+procedure load_procedure_text(const std::string& text, const std::string& file,
+                              const registry::plugin_registry& plugins);
+
+}  // namespace triaxcal::procedure

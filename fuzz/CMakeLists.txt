@@ -1,0 +1,1 @@
+# libFuzzer targets (clang, -DTRIAXCAL_BUILD_FUZZERS=ON)
