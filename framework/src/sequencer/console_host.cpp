@@ -45,7 +45,9 @@ void console_host::wait(double seconds) {
     if (seconds <= 0) return;
     if (options_.realtime) {
         // Sleep in short slices so an interrupt is noticed within 50 ms.
-        const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+        const auto end = std::chrono::steady_clock::now() +
+                         std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                             std::chrono::duration<double>(seconds));
         while (std::chrono::steady_clock::now() < end) {
             check_interrupt();
             const std::chrono::steady_clock::duration left = end - std::chrono::steady_clock::now();
