@@ -1,1 +1,9 @@
-# Google Benchmark programs; figures recorded in docs/performance.md
+# Google Benchmark programs, one per bench_<area>.cpp; figures recorded in docs/performance.md.
+# Run: build/bin/bench_<area> (build with CMAKE_BUILD_TYPE=Release for figures).
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src ${bench_sources})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE triaxcal_host benchmark::benchmark)
+  target_compile_definitions(${name} PRIVATE TRIAXCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endforeach()

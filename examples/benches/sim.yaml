@@ -1,0 +1,33 @@
+# The simulated low-frequency bench: a physical model of a long-stroke horizontal shaker,
+# a laser Doppler vibrometer and a 24-bit DAQ (drivers/sim). Format: docs/bench-format.md.
+format: triaxcal-bench/1
+id: sim-lf-bench
+description: Simulated long-stroke horizontal shaker, laser vibrometer, 24-bit DAQ
+roles:
+  exciter:
+    plugin: sim-exciter
+    limits:
+      stroke_m: 0.30            # peak-to-peak travel: displacement amplitude <= 0.15 m
+      velocity_mps: 0.8         # peak
+      acceleration_mps2: 30     # peak
+      frequency_hz: [0.1, 50]
+    ramp_s: 2.0
+    settings:
+      distortion_percent: 0.5   # harmonic content of the table acceleration (2nd and 3rd)
+      transverse_percent: 0.1   # lateral and vertical table motion relative to the main motion
+  reference:
+    plugin: sim-vibrometer
+    settings:
+      noise_rms_mps: 2.0e-6
+  daq:
+    plugin: sim-daq
+    settings:
+      sample_rate_hz: 1000
+      bits: 24
+      range_v: 10
+  dut:
+    plugin: sim-dut
+  positioner:
+    plugin: sim-positioner
+    settings:
+      angle_tolerance_deg: 0.05 # each mounting is off by up to this much about each axis
