@@ -1,0 +1,213 @@
+#include "cli/commands.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "cli/arguments.hpp"
+#include "cli/summary.hpp"
+#include "procedure/loader.hpp"
+#include "recordset/recordset_io.hpp"
+#include "registry/listing.hpp"
+#include "registry/registry.hpp"
+#include "sequencer/analysis.hpp"
+#include "sequencer/run.hpp"
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::cli {
+
+namespace fs = std::filesystem;
+using sequencer::exit_code;
+
+namespace {
+
+constexpr const char* usage_text = R"(usage: triaxcal <command> [options]
+
+commands:
+  run PROCEDURE [--bench FILE] [--dut FILE] [--out DIR] [--seed N] [--yes] [--realtime] [--quiet]
+      run a calibration procedure on the bench; writes the record set and the reports to DIR
+  validate FILE [--bench FILE] [--dut FILE]
+      check a procedure (with its bench and DUT), a bench or a DUT file; nothing moves
+  analyze DIR --method ID [--out DIR2] [--param NAME=VALUE]... [--report ID]...
+      analyse a record set offline
+  plugins
+      list the plugins found (id, kind, version, path)
+  version
+      print the version
+
+exit codes: 0 pass, 1 fail (DUT out of limits), 2 invalid input, 3 aborted, 4 error
+)";
+
+/// The `format:` of a YAML file, "" when it has none or does not parse.
+std::string format_of(const std::string& file) {
+    try {
+        const YAML::Node n = YAML::LoadFile(file);
+        if (n.IsMap() && n["format"].IsScalar()) return n["format"].Scalar();
+    } catch (const YAML::Exception&) {
+    }
+    return "";
+}
+
+void print_diagnostics(const validation_error& e, std::ostream& err) {
+    for (const auto& d : e.diagnostics()) err << d.str() << '\n';
+    err << e.diagnostics().size() << (e.diagnostics().size() == 1 ? " error" : " errors") << '\n';
+}
+
+/// Shared handling of the errors every command can meet.
+template <class F>
+int guarded(std::ostream& err, F&& f) {
+    try {
+        return f();
+    } catch (const validation_error& e) {
+        print_diagnostics(e, err);
+        return sequencer::exit_invalid;
+    } catch (const aborted& e) {
+        err << "aborted: " << e.what() << '\n';
+        return sequencer::exit_aborted;
+    } catch (const error& e) {
+        err << "error: " << e.what() << '\n';
+        return sequencer::exit_error;
+    } catch (const std::exception& e) {
+        err << "error: " << e.what() << '\n';
+        return sequencer::exit_error;
+    }
+}
+
+}  // namespace
+
+int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+    return guarded(err, [&] {
+        const arguments a = parse_arguments(args, {"bench", "dut", "out", "seed"},
+                                            {"yes", "realtime", "quiet"});
+        if (a.positional.size() != 1) throw error("run needs exactly one PROCEDURE file");
+        registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+        const sequencer::run_inputs inputs =
+            sequencer::load_run_inputs(plugins, a.positional[0], a.option("bench"), a.option("dut"));
+        sequencer::run_settings s;
+        s.out_dir = a.option("out").empty() ? sequencer::default_out_dir(inputs.dut.id) : fs::path(a.option("out"));
+        s.seed = std::stoull(a.option("seed", "1"));
+        s.console.assume_yes = a.flag("yes");
+        s.console.realtime = a.flag("realtime");
+        s.console.quiet = a.flag("quiet");
+        out << "triaxcal " << TRIAXCAL_VERSION << ": " << inputs.proc.name << "\n  method "
+            << inputs.proc.method << ", bench " << inputs.bench.id << ", DUT " << inputs.dut.id
+            << ", seed " << s.seed << "\n  " << inputs.steps.steps.size() << " steps, "
+            << inputs.steps.total_bench_time_s() << " s of bench time, output " << s.out_dir.string()
+            << '\n';
+        for (const auto& n : inputs.notes) out << "  note: " << n << '\n';
+        const auto outcome = sequencer::execute_run(plugins, inputs, s, in, out, err);
+        if (outcome.result) {
+            print_summary(*outcome.result, out);
+            out << "results: " << (s.out_dir / "results.json").string() << '\n';
+        }
+        if (!outcome.message.empty()) {
+            err << outcome.message << '\n';
+            err << "bench left in its safe state; " << outcome.records << " record(s) kept in "
+                << s.out_dir.string() << '\n';
+        }
+        return outcome.code;
+    });
+}
+
+int validate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    return guarded(err, [&] {
+        const arguments a = parse_arguments(args, {"bench", "dut"}, {});
+        if (a.positional.size() != 1) throw error("validate needs exactly one FILE");
+        const std::string& file = a.positional[0];
+        registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+        const std::string fmt = format_of(file);
+        if (fmt.rfind("triaxcal-bench/", 0) == 0) {
+            const auto b = procedure::load_bench(file, plugins);
+            out << file << ": valid bench " << b.id << " (" << b.roles.size() << " roles)\n";
+            return static_cast<int>(sequencer::exit_pass);
+        }
+        if (fmt.rfind("triaxcal-dut/", 0) == 0) {
+            const auto d = procedure::load_dut(file);
+            out << file << ": valid DUT " << d.id << (d.simulation ? " (simulated)" : "") << '\n';
+            return static_cast<int>(sequencer::exit_pass);
+        }
+        const auto in = sequencer::load_run_inputs(plugins, file, a.option("bench"), a.option("dut"));
+        out << file << ": valid procedure \"" << in.proc.name << "\" (method " << in.proc.method
+            << ", bench " << in.bench.id << ", DUT " << in.dut.id << ")\n  "
+            << in.proc.mountings.size() << " mountings, " << in.steps.points.size()
+            << " excitation points, " << in.steps.steps.size() << " steps, "
+            << in.steps.total_bench_time_s() << " s of bench time\n";
+        for (const auto& n : in.notes) out << "  note: " << n << '\n';
+        return static_cast<int>(sequencer::exit_pass);
+    });
+}
+
+int analyze(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    return guarded(err, [&] {
+        const arguments a = parse_arguments(args, {"method", "out", "param", "report"}, {});
+        if (a.positional.size() != 1) throw error("analyze needs exactly one record set DIR");
+        const fs::path dir = a.positional[0];
+        std::string method = a.option("method");
+        if (method.empty()) method = recordset::read_metadata(dir).method;
+        if (method.empty()) throw error("analyze needs --method ID (the record set names none)");
+        registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+        std::vector<std::pair<std::string, std::string>> given;
+        for (const auto& p : a.all("param")) {
+            const auto eq = p.find('=');
+            if (eq == std::string::npos) throw error("--param expects NAME=VALUE, got \"" + p + "\"");
+            given.emplace_back(p.substr(0, eq), p.substr(eq + 1));
+        }
+        const parameter_map params = sequencer::method_parameters(plugins, method, given);
+        const record_set rs = recordset::read(dir);
+        calibration_result result = sequencer::analyze(plugins, rs, method, params);
+        const fs::path out_dir = a.option("out").empty() ? dir : fs::path(a.option("out"));
+        fs::create_directories(out_dir);
+        const auto meta = recordset::read_metadata(dir);
+        run_info info;
+        info.procedure = dir.string();
+        info.output_dir = out_dir.string();
+        info.dut_id = rs.header.dut_id;
+        info.method = method;
+        info.seed = meta.seed;
+        info.started_utc = sequencer::utc_now_iso();
+        info.triaxcal_version = TRIAXCAL_VERSION;
+        std::vector<std::string> reports = a.all("report");
+        if (std::find(reports.begin(), reports.end(), "json") == reports.end()) reports.insert(reports.begin(), "json");
+        for (const auto& id : reports) {
+            auto r = plugins.make_report(id, {});
+            r->on_run_start(info);
+            r->on_result(info, result);
+        }
+        print_summary(result, out);
+        out << "results: " << (out_dir / "results.json").string() << '\n';
+        return static_cast<int>(sequencer::exit_pass);
+    });
+}
+
+int plugins(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    return guarded(err, [&] {
+        parse_arguments(args, {}, {});
+        registry::plugin_registry reg(registry::plugin_registry::default_search_path());
+        registry::print_plugin_table(out, reg.manifests());
+        return static_cast<int>(sequencer::exit_pass);
+    });
+}
+
+int main(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
+    if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+        (args.empty() ? err : out) << usage_text;
+        return args.empty() ? sequencer::exit_invalid : sequencer::exit_pass;
+    }
+    const std::string cmd = args[0];
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (cmd == "run") return run(rest, in, out, err);
+    if (cmd == "validate") return validate(rest, out, err);
+    if (cmd == "analyze") return analyze(rest, out, err);
+    if (cmd == "plugins") return plugins(rest, out, err);
+    if (cmd == "version" || cmd == "--version") {
+        out << "triaxcal " << TRIAXCAL_VERSION << '\n';
+        return sequencer::exit_pass;
+    }
+    err << "unknown command \"" << cmd << "\"\n" << usage_text;
+    return sequencer::exit_invalid;
+}
+
+}  // namespace triaxcal::cli

@@ -1,0 +1,52 @@
+#include "cli/summary.hpp"
+
+#include <cstdio>
+#include <ostream>
+#include <string>
+
+namespace triaxcal::cli {
+
+namespace {
+std::string cell(const std::optional<double>& v, const char* fmt) {
+    if (!v) return "      --   ";
+    char buf[32];
+    std::snprintf(buf, sizeof buf, fmt, *v);
+    return buf;
+}
+}  // namespace
+
+void print_summary(const calibration_result& r, std::ostream& out) {
+    static const char* axis = "xyz";
+    out << "\n" << r.method << " calibration of " << r.dut_id << "  (sensitivity in " << r.unit
+        << "; row = output axis, column = acceleration axis)\n";
+    out << "  f [Hz]  out |  S_.x        S_.y        S_.z      | phase x  phase y  phase z [deg] | offset\n";
+    for (const auto& p : r.points) {
+        for (int i = 0; i < 3; ++i) {
+            char head[32];
+            if (i == 0) std::snprintf(head, sizeof head, "%8.3g   %c  |", p.frequency_hz, axis[i]);
+            else std::snprintf(head, sizeof head, "           %c  |", axis[i]);
+            out << head;
+            for (int j = 0; j < 3; ++j) out << ' ' << cell(p.sensitivity[i][j], "%11.6f");
+            out << " |";
+            for (int j = 0; j < 3; ++j) out << ' ' << cell(p.phase_deg[i][j], "%8.3f").substr(0, 8);
+            out << " |";
+            if (p.offset) {
+                char buf[32];
+                std::snprintf(buf, sizeof buf, " %10.5f", (*p.offset)[i]);
+                out << buf;
+            } else {
+                out << "     --";
+            }
+            out << '\n';
+        }
+        char diag[160];
+        std::snprintf(diag, sizeof diag,
+                      "              fit: %d records, residual rms %.3g, condition %.3g, dof %d\n",
+                      p.records, p.residual_rms, p.condition_number, p.dof);
+        out << diag;
+    }
+    out << "verdict: " << to_string(r.outcome) << '\n';
+    for (const auto& n : r.notes) out << "  " << n << '\n';
+}
+
+}  // namespace triaxcal::cli

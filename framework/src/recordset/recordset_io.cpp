@@ -1,0 +1,133 @@
+#include "recordset/recordset_io.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "recordset/csv.hpp"
+#include "recordset/mounting_yaml.hpp"
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::recordset {
+
+namespace fs = std::filesystem;
+
+// ---------------------------------------------------------------------------------- writing ---
+
+void emit_mounting(YAML::Emitter& out, const mounting& m) {
+    out << YAML::Flow << YAML::BeginMap;
+    switch (m.fixture) {
+        case fixture_kind::axis:
+            out << YAML::Key << "fixture" << YAML::Value << "axis" << YAML::Key << "axis"
+                << YAML::Value << m.axis << YAML::Key << "up" << YAML::Value << m.up_axis;
+            break;
+        case fixture_kind::clamp:
+            out << YAML::Key << "fixture" << YAML::Value << "clamp" << YAML::Key << "theta_deg"
+                << YAML::Value << m.theta_deg << YAML::Key << "alpha_deg" << YAML::Value
+                << m.alpha_deg;
+            break;
+        case fixture_kind::vectors:
+            out << YAML::Key << "motion" << YAML::Value << YAML::Flow << YAML::BeginSeq
+                << m.motion[0] << m.motion[1] << m.motion[2] << YAML::EndSeq;
+            out << YAML::Key << "up" << YAML::Value << YAML::Flow << YAML::BeginSeq << m.up[0]
+                << m.up[1] << m.up[2] << YAML::EndSeq;
+            break;
+    }
+    out << YAML::EndMap;
+}
+
+writer::writer(fs::path dir, record_set_header header, run_metadata run)
+    : dir_(std::move(dir)), header_(std::move(header)), run_(std::move(run)) {
+    fs::create_directories(dir_ / "records");
+    write_index();
+}
+
+void writer::append(record& r, const excitation_note& note) {
+    char name[64];
+    std::snprintf(name, sizeof name, "records/%04zu-m%d-f%g-r%d", entries_.size() + 1,
+                  r.mounting_index + 1, r.frequency_hz, r.repeat + 1);
+    const std::string base = name;
+    if (r.synchronized) {
+        r.file = base + ".csv";
+        r.dut_file.clear();
+        write_csv(dir_ / r.file, {"t_s", "ref", "x", "y", "z"},
+                  {&r.t, &r.ref, &r.dut[0], &r.dut[1], &r.dut[2]});
+    } else {
+        r.file = base + "-ref.csv";
+        r.dut_file = base + "-dut.csv";
+        write_csv(dir_ / r.file, {"t_s", "ref"}, {&r.t, &r.ref});
+        write_csv(dir_ / r.dut_file, {"t_s", "x", "y", "z"},
+                  {&r.dut_t, &r.dut[0], &r.dut[1], &r.dut[2]});
+    }
+    entry e{r, note};
+    e.meta.t.clear();
+    e.meta.ref.clear();
+    e.meta.dut_t.clear();
+    for (auto& c : e.meta.dut) c.clear();
+    entries_.push_back(std::move(e));
+    write_index();
+}
+
+void writer::write_index() const {
+    YAML::Emitter out;
+    out.SetDoublePrecision(17);
+    out << YAML::BeginMap;
+    out << YAML::Key << "format" << YAML::Value << format_string;
+    out << YAML::Key << "dut" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "id" << YAML::Value << header_.dut_id;
+    out << YAML::Key << "output" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "kind" << YAML::Value
+        << (header_.output == output_kind::digital ? "digital" : "analog") << YAML::Key << "unit"
+        << YAML::Value << header_.unit << YAML::EndMap;
+    out << YAML::Key << "dc_response" << YAML::Value << header_.dc_response;
+    out << YAML::Key << "nominal_sensitivity" << YAML::Value << header_.nominal_sensitivity;
+    out << YAML::EndMap;
+    out << YAML::Key << "reference" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "quantity" << YAML::Value
+        << (header_.reference == reference_quantity::velocity ? "velocity" : "acceleration")
+        << YAML::Key << "unit" << YAML::Value << header_.reference_unit << YAML::EndMap;
+    out << YAML::Key << "gravity_mps2" << YAML::Value << header_.gravity_mps2;
+    out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
+    out << YAML::Key << "procedure" << YAML::Value << run_.procedure;
+    out << YAML::Key << "bench" << YAML::Value << run_.bench;
+    out << YAML::Key << "method" << YAML::Value << run_.method;
+    out << YAML::Key << "seed" << YAML::Value << run_.seed;
+    out << YAML::Key << "started_utc" << YAML::Value << run_.started_utc;
+    out << YAML::Key << "triaxcal_version" << YAML::Value << run_.triaxcal_version;
+    out << YAML::EndMap;
+    out << YAML::Key << "instruments" << YAML::Value << YAML::BeginMap;
+    for (const auto& [role, id] : run_.instruments) out << YAML::Key << role << YAML::Value << id;
+    out << YAML::EndMap;
+    out << YAML::Key << "records" << YAML::Value << YAML::BeginSeq;
+    for (const auto& e : entries_) {
+        const record& r = e.meta;
+        out << YAML::BeginMap;
+        out << YAML::Key << "file" << YAML::Value << r.file;
+        if (!r.synchronized) out << YAML::Key << "dut_file" << YAML::Value << r.dut_file;
+        out << YAML::Key << "synchronized" << YAML::Value << r.synchronized;
+        out << YAML::Key << "mounting" << YAML::Value;
+        emit_mounting(out, r.mount);
+        out << YAML::Key << "mounting_index" << YAML::Value << r.mounting_index;
+        out << YAML::Key << "frequency_hz" << YAML::Value << r.frequency_hz;
+        out << YAML::Key << "repeat" << YAML::Value << r.repeat;
+        out << YAML::Key << "excitation" << YAML::Value << YAML::Flow << YAML::BeginMap
+            << YAML::Key << "acceleration_mps2" << YAML::Value << e.note.acceleration_mps2
+            << YAML::Key << "clipped" << YAML::Value << e.note.clipped << YAML::Key
+            << "bench_time_s" << YAML::Value << e.note.bench_time_s << YAML::EndMap;
+        out << YAML::EndMap;
+    }
+    out << YAML::EndSeq << YAML::EndMap;
+    const fs::path tmp = dir_ / "recordset.yaml.tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        f << "# triaxcal record set: raw acquisitions of one run (docs/record-set.md)\n"
+          << out.c_str() << '\n';
+        f.flush();
+        if (!f) throw error((dir_ / "recordset.yaml").string() + ": write failed");
+    }
+    fs::rename(tmp, dir_ / "recordset.yaml");
+}
+
+}  // namespace triaxcal::recordset

@@ -1,0 +1,68 @@
+#pragma once
+/// Record sets on disk, format triaxcal-recordset/1 (docs/record-set.md): DIR/recordset.yaml plus
+/// one CSV per acquisition. A run writes each record as soon as it is taken, so its output
+/// directory is a valid record set at every moment; `triaxcal analyze` reads it back.
+#include <filesystem>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "triaxcal/record.hpp"
+
+namespace triaxcal::recordset {
+
+inline constexpr const char* format_string = "triaxcal-recordset/1";
+
+/// Provenance stored beside the records (not needed to analyse them).
+struct run_metadata {
+    std::string procedure;
+    std::string bench;
+    std::string method;
+    unsigned long long seed = 0;
+    std::string started_utc;
+    std::string triaxcal_version;
+    std::map<std::string, std::string> instruments;  ///< role → identity
+};
+
+/// How one record was excited, as commanded (kept for audit and resume).
+struct excitation_note {
+    double acceleration_mps2 = 0;
+    bool clipped = false;
+    double bench_time_s = 0;
+};
+
+class writer {
+public:
+    /// Creates `dir` (and dir/records) and writes an empty record set at once.
+    writer(std::filesystem::path dir, record_set_header header, run_metadata run);
+    /// Write the record's CSV file(s), then rewrite recordset.yaml (atomically, by rename) so
+    /// the directory stays a valid record set. Fills r.file / r.dut_file.
+    void append(record& r, const excitation_note& note);
+    std::size_t size() const { return entries_.size(); }
+    const std::filesystem::path& dir() const { return dir_; }
+
+private:
+    struct entry {
+        record meta;  ///< without samples
+        excitation_note note;
+    };
+    void write_index() const;
+    std::filesystem::path dir_;
+    record_set_header header_;
+    run_metadata run_;
+    std::vector<entry> entries_;
+};
+
+/// Read DIR/recordset.yaml and every CSV it names. Throws validation_error with
+/// file:line:col diagnostics (every problem of the index in one pass; CSV problems name the
+/// file and line).
+record_set read(const std::filesystem::path& dir);
+/// The run metadata of a record set (empty fields where absent).
+run_metadata read_metadata(const std::filesystem::path& dir);
+
+/// Parse from text (for the fuzzer and tests): `file` is used in messages; CSV files are
+/// resolved relative to `base`.
+record_set read_text(const std::string& yaml_text, const std::string& file,
+                     const std::filesystem::path& base);
+
+}  // namespace triaxcal::recordset

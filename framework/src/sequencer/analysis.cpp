@@ -1,0 +1,90 @@
+#include "sequencer/analysis.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::sequencer {
+
+parameter_map method_parameters(const registry::plugin_registry& plugins, const std::string& method,
+                                const std::vector<std::pair<std::string, std::string>>& given) {
+    const registry::manifest* m = plugins.find(method, "method");
+    if (!m) {
+        const std::string s = plugins.suggest(method, "method");
+        throw plugin_error("no method plugin \"" + method + "\"" +
+                           (s.empty() ? std::string() : "; did you mean \"" + s + "\"?"));
+    }
+    YAML::Node node(YAML::NodeType::Map);
+    for (const auto& [k, v] : given) node[k] = YAML::Load(v);
+    parameter_map out;
+    std::vector<diagnostic> diags;
+    registry::check_parameters(*m, node, "method_parameters", "<command line>", out, diags);
+    if (!diags.empty()) throw validation_error(diags);
+    return out;
+}
+
+calibration_result analyze(registry::plugin_registry& plugins, const record_set& records,
+                           const std::string& method, const parameter_map& params) {
+    if (records.records.empty()) throw analysis_error("the record set holds no records");
+    auto estimator = plugins.make_method(method);
+    calibration_result result;
+    result.method = method;
+    result.dut_id = records.header.dut_id;
+    result.unit = records.header.unit + " per m/s^2";
+    try {
+        result.points = estimator->analyze(records, params);
+    } catch (const error&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw plugin_error("method " + method + ": " + e.what());
+    }
+    return result;
+}
+
+void apply_limits(calibration_result& result, const procedure::limits_spec& limits,
+                  double nominal) {
+    if (!limits.main_tolerance_percent && !limits.transverse_max_percent) {
+        result.outcome = verdict::not_set;
+        return;
+    }
+    bool failed = false;
+    static const char* axis = "xyz";
+    char buf[256];
+    for (const auto& p : result.points) {
+        for (int i = 0; i < 3; ++i) {
+            const auto& s = p.sensitivity[i][i];
+            if (limits.main_tolerance_percent && s) {
+                const double dev = 100.0 * (*s / nominal - 1.0);
+                if (std::abs(dev) > *limits.main_tolerance_percent) {
+                    failed = true;
+                    std::snprintf(buf, sizeof buf,
+                                  "fail: %g Hz: S_%c%c = %.6g deviates %.3g %% from nominal %.6g "
+                                  "(limit ±%g %%)",
+                                  p.frequency_hz, axis[i], axis[i], *s, dev, nominal,
+                                  *limits.main_tolerance_percent);
+                    result.notes.push_back(buf);
+                }
+            }
+            for (int j = 0; j < 3; ++j) {
+                const auto& t = p.sensitivity[i][j];
+                const auto& main = p.sensitivity[j][j];
+                if (i == j || !limits.transverse_max_percent || !t || !main || *main == 0) continue;
+                const double ratio = 100.0 * std::abs(*t / *main);
+                if (ratio > *limits.transverse_max_percent) {
+                    failed = true;
+                    std::snprintf(buf, sizeof buf,
+                                  "fail: %g Hz: transverse |S_%c%c / S_%c%c| = %.3g %% (limit %g %%)",
+                                  p.frequency_hz, axis[i], axis[j], axis[j], axis[j], ratio,
+                                  *limits.transverse_max_percent);
+                    result.notes.push_back(buf);
+                }
+            }
+        }
+    }
+    result.outcome = failed ? verdict::fail : verdict::pass;
+}
+
+}  // namespace triaxcal::sequencer
