@@ -1,0 +1,1 @@
+triaxcal_add_test(recordset_test SOURCES recordset_test.cpp LIBRARIES triaxcal_host)

@@ -1,0 +1,1 @@
+triaxcal_add_test(sequencer_test SOURCES plan_test.cpp limits_test.cpp console_test.cpp LIBRARIES triaxcal_host)
