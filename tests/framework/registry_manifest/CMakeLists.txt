@@ -1,0 +1,1 @@
+triaxcal_add_test(registry_manifest_test SOURCES manifest_test.cpp LIBRARIES triaxcal_host)
