@@ -1,0 +1,151 @@
+// A run interrupted by SIGINT or SIGTERM, or stopped by an instrument fault, ramps the
+// excitation down, closes the instruments in reverse order, exits with its documented code,
+// and keeps every record already taken as a valid record set.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+#include "recordset/recordset_io.hpp"
+
+extern char** environ;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+    const auto p = fs::temp_directory_path() / ("triaxcal-safe-" + name + "-" + std::to_string(::getpid()));
+    fs::remove_all(p);
+    fs::create_directories(p);
+    return p;
+}
+
+std::string read_file(const fs::path& p) {
+    std::ifstream f(p);
+    std::stringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+
+/// A bench like the shipped simulated one but with short ramps, so a real-time run is short.
+fs::path write_inputs(const fs::path& dir, const std::string& daq_extra) {
+    const std::string src = TRIAXCAL_SOURCE_DIR;
+    std::ofstream(dir / "bench.yaml") <<
+        "format: triaxcal-bench/1\n"
+        "id: safe-state-bench\n"
+        "roles:\n"
+        "  exciter:\n"
+        "    plugin: sim-exciter\n"
+        "    limits: {stroke_m: 0.3, velocity_mps: 0.8, acceleration_mps2: 30, frequency_hz: [0.1, 50]}\n"
+        "    ramp_s: 0.2\n"
+        "  reference: {plugin: sim-vibrometer}\n"
+        "  daq:\n"
+        "    plugin: sim-daq\n"
+        "    settings: {sample_rate_hz: 1000" << daq_extra << "}\n"
+        "  dut: {plugin: sim-dut}\n"
+        "  positioner: {plugin: sim-positioner}\n";
+    std::ofstream(dir / "procedure.yaml") <<
+        "format: triaxcal-procedure/1\n"
+        "name: safe state\n"
+        "method: tilted-clamp\n"
+        "bench: bench.yaml\n"
+        "dut: " << src << "/examples/duts/mems-sim.yaml\n"
+        "mountings: [{fixture: clamp, theta_deg: 35, alpha_deg: 45}]\n"
+        "excitation:\n"
+        "  frequencies_hz: [2, 3, 4, 5, 6]\n"
+        "  amplitude: {acceleration_mps2: 1.0}\n"
+        "  settle_s: 0.2\n"
+        "  acquire_s: 1.0\n";
+    return dir / "procedure.yaml";
+}
+
+struct process_result {
+    int exit_code = -1;
+    std::string out, err;
+};
+
+/// Run triaxcal with the given arguments; if `signal_after` > 0, send `sig` after that long.
+process_result run_triaxcal(const std::vector<std::string>& args, const fs::path& dir, int sig,
+                            std::chrono::milliseconds signal_after) {
+    std::vector<std::string> argv_s{TRIAXCAL_EXE};
+    argv_s.insert(argv_s.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& a : argv_s) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    EXPECT_EQ(posix_spawn(&pid, TRIAXCAL_EXE, &fa, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&fa);
+    if (signal_after.count() > 0) {
+        std::this_thread::sleep_for(signal_after);
+        kill(pid, sig);
+    }
+    int status = 0;
+    waitpid(pid, &status, 0);
+    process_result r;
+    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    r.out = read_file(out);
+    r.err = read_file(err);
+    return r;
+}
+
+/// The journal's safe-state lines must come in this order.
+void expect_safe_state(const std::string& journal) {
+    std::size_t pos = 0;
+    for (const char* line : {"safe state: ramp down", "safe state: at rest", "close positioner",
+                             "close dut", "close daq", "close reference", "close exciter"}) {
+        const auto at = journal.find(line, pos);
+        ASSERT_NE(at, std::string::npos) << "missing or out of order: " << line << "\n" << journal;
+        pos = at;
+    }
+}
+
+}  // namespace
+
+class interrupted : public ::testing::TestWithParam<int> {};
+
+TEST_P(interrupted, ramps_down_closes_in_reverse_and_keeps_the_records) {
+    const int sig = GetParam();
+    const fs::path dir = temp_dir(sig == SIGINT ? "sigint" : "sigterm");
+    const fs::path proc = write_inputs(dir, "");
+    const fs::path out = dir / "run";
+    // Real time: the first record is complete after about 0.2 s ramp + 0.2 s settle + 1 s; the
+    // second not before 2.8 s. The signal at 2.2 s lands in the second point's acquisition.
+    const auto r = run_triaxcal({"run", proc.string(), "--yes", "--realtime", "--out", out.string()},
+                                dir, sig, std::chrono::milliseconds(2200));
+    EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+    EXPECT_NE(r.err.find("aborted"), std::string::npos) << r.err;
+    expect_safe_state(read_file(out / "journal.log"));
+    const auto rs = triaxcal::recordset::read(out);
+    ASSERT_GE(rs.records.size(), 1u);
+    EXPECT_LT(rs.records.size(), 5u);
+    EXPECT_EQ(rs.records[0].frequency_hz, 2.0);
+    EXPECT_EQ(rs.records[0].t.size(), 1000u) << "1 s at 1 kHz";
+}
+
+INSTANTIATE_TEST_SUITE_P(signals, interrupted, ::testing::Values(SIGINT, SIGTERM));
+
+TEST(instrument_fault, leaves_the_bench_safe_and_the_records_on_disk) {
+    const fs::path dir = temp_dir("fault");
+    // The simulated DAQ fails on its third block (fault injection setting of sim-daq).
+    const fs::path proc = write_inputs(dir, ", fail_on_block: 3");
+    const fs::path out = dir / "run";
+    const auto r = run_triaxcal({"run", proc.string(), "--yes", "--out", out.string()}, dir, 0,
+                                std::chrono::milliseconds(0));
+    EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
+    EXPECT_NE(r.err.find("daq"), std::string::npos) << "the failing instrument is named:\n" << r.err;
+    expect_safe_state(read_file(out / "journal.log"));
+    EXPECT_EQ(triaxcal::recordset::read(out).records.size(), 2u);
+}
