@@ -57,14 +57,18 @@ std::vector<std::vector<double>> read_csv(const std::filesystem::path& file,
     if (!in) throw error(file.string() + ": cannot open");
     std::stringstream ss;
     ss << in.rdbuf();
-    const std::string text = ss.str();
+    return parse_csv(ss.str(), file.string(), expected);
+}
+
+std::vector<std::vector<double>> parse_csv(const std::string& text, const std::string& name,
+                                           const std::vector<std::string>& expected) {
     std::vector<std::vector<double>> cols(expected.size());
     std::size_t pos = 0, line = 1;
     const std::size_t eol = text.find('\n');
     std::string head = text.substr(0, eol == std::string::npos ? text.size() : eol);
     if (!head.empty() && head.back() == '\r') head.pop_back();
     if (head != join(expected))
-        throw error(file.string() + ":1: expected header \"" + join(expected) + "\", got \"" +
+        throw error(name + ":1: expected header \"" + join(expected) + "\", got \"" +
                     head + "\"");
     pos = eol == std::string::npos ? text.size() : eol + 1;
     const std::size_t rows_guess = text.size() / (expected.size() * 12 + 1);
@@ -75,26 +79,26 @@ std::vector<std::vector<double>> read_csv(const std::filesystem::path& file,
         ++line;
         if (*p == '\n' || *p == '\r') {  // blank line: only allowed at the very end
             while (p < end && (*p == '\n' || *p == '\r')) ++p;
-            if (p < end) throw error(file.string() + ":" + std::to_string(line) + ": blank line");
+            if (p < end) throw error(name + ":" + std::to_string(line) + ": blank line");
             break;
         }
         for (std::size_t c = 0; c < expected.size(); ++c) {
             double v = 0;
             const auto r = std::from_chars(p, end, v);
             if (r.ec != std::errc())
-                throw error(file.string() + ":" + std::to_string(line) + ": column " +
+                throw error(name + ":" + std::to_string(line) + ": column " +
                             expected[c] + ": expected a number");
             p = r.ptr;
             const bool last = c + 1 == expected.size();
             if (!last) {
                 if (p >= end || *p != ',')
-                    throw error(file.string() + ":" + std::to_string(line) + ": expected " +
+                    throw error(name + ":" + std::to_string(line) + ": expected " +
                                 std::to_string(expected.size()) + " columns");
                 ++p;
             } else {
                 if (p < end && *p == '\r') ++p;
                 if (p < end && *p != '\n')
-                    throw error(file.string() + ":" + std::to_string(line) +
+                    throw error(name + ":" + std::to_string(line) +
                                 ": unexpected text after column " + expected[c]);
                 if (p < end) ++p;
             }

@@ -15,5 +15,8 @@ void write_csv(const std::filesystem::path& file, const std::vector<std::string>
 /// Throws triaxcal::error naming file:line on a bad header, a short row or a bad number.
 std::vector<std::vector<double>> read_csv(const std::filesystem::path& file,
                                           const std::vector<std::string>& expected);
+/// The same, from text already in memory; `name` is used in messages.
+std::vector<std::vector<double>> parse_csv(const std::string& text, const std::string& name,
+                                           const std::vector<std::string>& expected);
 
 }  // namespace triaxcal::recordset
