@@ -1,0 +1,5 @@
+// The load boundary of sim-dut: its ABI descriptor and factory.
+#include "sim_dut.hpp"
+#include "triaxcal/plugin.hpp"
+
+TRIAXCAL_INSTRUMENT_PLUGIN("sim-dut", "1.0.0", triaxcal::instruments::sim_dut)

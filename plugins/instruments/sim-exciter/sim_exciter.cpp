@@ -1,0 +1,83 @@
+#include "sim_exciter.hpp"
+
+#include <sstream>
+
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::instruments {
+
+sim_exciter::sim_exciter(const instrument_context& c)
+    : role_(c.role.empty() ? "exciter" : c.role),
+      host_(c.host),
+      seed_(sim::stream_seed(c.seed, role_)) {
+    if (!host_) throw instrument_error(role_, "sim-exciter needs host services (bench clock)");
+    const parameter_map& s = c.settings;
+    settings_.limits = {s.number("limit.stroke_m"), s.number("limit.velocity_mps"),
+                        s.number("limit.acceleration_mps2"), s.number("limit.min_frequency_hz"),
+                        s.number("limit.max_frequency_hz")};
+    settings_.distortion_percent = s.number("distortion_percent");
+    settings_.transverse_percent = s.number("transverse_percent");
+    world_ = sim::world::attach(c.bench_id);
+}
+
+sim_exciter::~sim_exciter() { close(); }
+
+std::string sim_exciter::identity() const {
+    const exciter_limits& l = settings_.limits;
+    std::ostringstream o;
+    o << "triaxcal simulated long-stroke shaker sim-exciter " << version << " (bench "
+      << world_->bench_id() << "; stroke " << l.stroke_m << " m, " << l.velocity_mps << " m/s, "
+      << l.acceleration_mps2 << " m/s^2, " << l.min_frequency_hz << "-" << l.max_frequency_hz
+      << " Hz; distortion " << settings_.distortion_percent << " %, transverse "
+      << settings_.transverse_percent << " %)";
+    return o.str();
+}
+
+void sim_exciter::open() {
+    if (open_) return;
+    world_->attach_exciter(settings_, seed_, role_);
+    open_ = true;
+}
+
+void sim_exciter::close() noexcept {
+    if (!open_) return;
+    try {
+        const double now = host_->now();
+        if (!world_->at_rest(now)) {
+            world_->emergency_stop(now);
+            host_->log_warning(role_ + ": closed while the table was moving: drive removed at once");
+        }
+    } catch (...) {
+        // close() must not throw; the world is left stopped or untouched.
+    }
+    world_->detach_exciter();
+    open_ = false;
+}
+
+void sim_exciter::require_open(const char* what) const {
+    if (!open_) throw instrument_error(role_, std::string(what) + " before open()");
+}
+
+void sim_exciter::start(const excitation& e) {
+    require_open("start()");
+    const double now = host_->now();
+    const double full = world_->start(now, e);
+    if (full > now) host_->wait(full - now);
+}
+
+void sim_exciter::ramp_down() {
+    require_open("ramp_down()");
+    const double now = host_->now();
+    const double rest = world_->ramp_down(now);
+    if (rest > now) host_->wait(rest - now);
+}
+
+void sim_exciter::emergency_stop() noexcept {
+    try {
+        world_->emergency_stop(host_->now());
+    } catch (...) {
+        // now() of a host is not expected to throw; nothing else can be done here.
+    }
+}
+
+}  // namespace triaxcal::instruments
