@@ -1,9 +1,11 @@
 #pragma once
 /// Amplitude estimation at a known excitation frequency. Phasor convention: a channel
 /// y(t) = Re(A·e^{jωt}) + c, so A = |A|·e^{jφ} holds amplitude and phase; y = |A|cos(ωt+φ) + c.
+#include <array>
 #include <complex>
 #include <cstddef>
 #include <span>
+#include <vector>
 
 #include "triaxcal/abi.hpp"
 #include "triaxcal/record.hpp"
@@ -25,6 +27,13 @@ struct sine_fit {
 /// length (no coherence needed). Throws analysis_error on fewer than 3 samples or size mismatch.
 TRIAXCAL_API sine_fit fit_sine_3(std::span<const double> t, std::span<const double> y,
                                  double frequency_hz);
+/// Three-parameter fits of several channels sampled on one time base, at one frequency. The
+/// cos/sin basis depends only on the time base, so it is generated once and shared by every
+/// channel: the way to fit a multi-channel record. Same results as fit_sine_3 on each channel,
+/// one fit per channel in order; the same errors (a channel's size mismatch names its index).
+TRIAXCAL_API std::vector<sine_fit> fit_sine_3(std::span<const double> t,
+                                              std::span<const std::span<const double>> channels,
+                                              double frequency_hz);
 /// IEEE 1057 four-parameter fit, iterated from `frequency_hz` (Gauss–Newton on the frequency,
 /// started from the 3-parameter solution) until the relative frequency step is below 1e-13.
 TRIAXCAL_API sine_fit fit_sine_4(std::span<const double> t, std::span<const double> y,
@@ -50,6 +59,9 @@ struct record_amplitudes {
     std::size_t reference_samples = 0;
     std::size_t dut_samples = 0;
     bool synchronized = true;
+    double dut_frequency_hz = 0;   ///< frequency the DUT channels were fitted at, in units of the
+                                   ///< DUT's own time base: frequency_hz when synchronized, the
+                                   ///< 4-parameter estimate when not (a fast clock reads it low)
 };
 
 /// Fit the reference and the three DUT channels of a record. With a sine-fit estimator a
