@@ -110,8 +110,10 @@ int motion_rank(const std::vector<mounting>& ms, double tolerance) {
 }
 
 double motion_condition_number(const std::vector<mounting>& ms) {
+    // "inf if rank < 3" with the rank counted exactly as motion_rank counts it by default, so
+    // the two never disagree about a nearly coplanar set.
+    if (motion_rank(ms) < 3) return std::numeric_limits<double>::infinity();
     const Eigen::VectorXd s = motion_singular_values(ms);
-    if (s(2) <= 1e-12 * s(0) || s(0) == 0) return std::numeric_limits<double>::infinity();
     return s(0) / s(2);
 }
 

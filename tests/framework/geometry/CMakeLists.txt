@@ -1,0 +1,1 @@
+triaxcal_add_test(test_geometry SOURCES test_geometry.cpp LIBRARIES triaxcal_sdk)
