@@ -1,0 +1,63 @@
+#pragma once
+/// Helpers shared by method plugins: grouping a record set by excitation frequency, referring
+/// DUT phasors to the reference acceleration, the noise of a fitted phasor, and the signed
+/// modulus and phase a calibration_point reports. Kept small and free of heavy includes.
+#include <array>
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "triaxcal/geometry.hpp"
+#include "triaxcal/parameters.hpp"
+#include "triaxcal/record.hpp"
+#include "triaxcal/signal.hpp"
+
+namespace triaxcal {
+
+/// The records taken at one nominal excitation frequency (all mountings, all repeats).
+struct frequency_group {
+    double frequency_hz = 0;               ///< the nominal frequency, as the procedure stated it
+    std::vector<std::size_t> records;      ///< indices into record_set::records, in set order
+};
+
+/// Group records by nominal frequency (equal within a relative 1e-9, so values read back from
+/// text still group), in increasing frequency. Throws analysis_error on an empty record set or
+/// a non-positive frequency.
+TRIAXCAL_API std::vector<frequency_group> group_by_frequency(const record_set& records);
+
+/// The method parameter `estimator` ("sine-fit", "dft-hann", "dft-flattop", "dft-rectangular")
+/// as an amplitude_estimator; "sine-fit" when the parameter is absent. Throws triaxcal::error
+/// naming the parameter on any other value.
+TRIAXCAL_API amplitude_estimator estimator_parameter(const parameter_map& params);
+
+/// The DUT output phasors referred to the reference acceleration: V·|A|/A, so that
+/// referred / |A| is the transfer W = V/A. For a DUT on its own clock (no common time base) the
+/// phase against the reference is unknown: the phasors are aligned onto the real axis with
+/// align_unsynchronized, signed to agree with the nominal response nominal_sensitivity·motion,
+/// and returned with zero imaginary parts. A record without reference motion (|A| = 0) gives
+/// zeros: it carries no information about the sensitivity.
+TRIAXCAL_API std::array<complex, 3> referred_phasors(const record_amplitudes& a,
+                                                     const mounting& nominal,
+                                                     double nominal_sensitivity);
+
+/// The transfer W = V/A of one record (referred_phasors divided by |A|); real for a DUT on its
+/// own clock. Throws analysis_error when the record has no reference motion.
+TRIAXCAL_API std::array<complex, 3> transfer_phasors(const record_amplitudes& a,
+                                                     const mounting& nominal,
+                                                     double nominal_sensitivity);
+
+/// Standard deviation of the real (and of the imaginary) part of a phasor fitted to `samples`
+/// samples with white residual `residual_rms`: rms·√(2/N). 0 when either is 0.
+TRIAXCAL_API double phasor_sigma(double residual_rms, std::size_t samples);
+/// Standard deviation of a fitted mean level: rms·√(1/N). 0 when either is 0.
+TRIAXCAL_API double mean_sigma(double residual_rms, std::size_t samples);
+
+/// A complex sensitivity as calibration_point reports it: modulus signed by the sign of the real
+/// part, and the phase left once that sign is moved out, in (−90°, 90°].
+struct signed_polar {
+    double modulus = 0;     ///< |s|·sign(Re s) (sign + when Re s = 0 and the phase is +90°)
+    double phase_deg = 0;   ///< arg(s·sign), degrees, in (−90, 90]
+};
+TRIAXCAL_API signed_polar to_signed_polar(complex s);
+
+}  // namespace triaxcal

@@ -1,0 +1,95 @@
+#include "triaxcal/method_support.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "triaxcal/error.hpp"
+
+namespace triaxcal {
+
+std::vector<frequency_group> group_by_frequency(const record_set& records) {
+    if (records.records.empty()) throw analysis_error("the record set has no records");
+    std::vector<frequency_group> groups;
+    for (std::size_t k = 0; k < records.records.size(); ++k) {
+        const double f = records.records[k].frequency_hz;
+        if (!(f > 0) || !std::isfinite(f)) {
+            std::ostringstream msg;
+            msg << "record " << k << " has no valid excitation frequency (" << f << " Hz)";
+            throw analysis_error(msg.str());
+        }
+        const auto same = [f](const frequency_group& g) {
+            return std::abs(g.frequency_hz - f) <= 1e-9 * std::max(g.frequency_hz, f);
+        };
+        const auto it = std::find_if(groups.begin(), groups.end(), same);
+        if (it != groups.end()) {
+            it->records.push_back(k);
+        } else {
+            groups.push_back({f, {k}});
+        }
+    }
+    std::sort(groups.begin(), groups.end(), [](const frequency_group& a, const frequency_group& b) {
+        return a.frequency_hz < b.frequency_hz;
+    });
+    return groups;
+}
+
+amplitude_estimator estimator_parameter(const parameter_map& params) {
+    const std::string name = params.string_or("estimator", "sine-fit");
+    if (name == "sine-fit") return amplitude_estimator::sine_fit;
+    if (name == "dft-hann") return amplitude_estimator::dft_hann;
+    if (name == "dft-flattop") return amplitude_estimator::dft_flattop;
+    if (name == "dft-rectangular") return amplitude_estimator::dft_rectangular;
+    throw error("parameter \"estimator\": expected one of sine-fit, dft-hann, dft-flattop, "
+                "dft-rectangular, got \"" + name + "\"");
+}
+
+std::array<complex, 3> referred_phasors(const record_amplitudes& a, const mounting& nominal,
+                                        double nominal_sensitivity) {
+    const double amplitude = std::abs(a.reference_accel);
+    if (!(amplitude > 0)) return {};
+    if (!a.synchronized) {
+        vec3 expected{};
+        for (int i = 0; i < 3; ++i) expected[i] = nominal_sensitivity * nominal.motion[i];
+        const vec3 aligned = align_unsynchronized(a.dut, expected);
+        return {complex(aligned[0]), complex(aligned[1]), complex(aligned[2])};
+    }
+    // V·|A|/A = V·conj(A)/|A|: rotates the DUT phasors by −arg(A) without dividing by A.
+    const complex rotation = std::conj(a.reference_accel) / amplitude;
+    return {a.dut[0] * rotation, a.dut[1] * rotation, a.dut[2] * rotation};
+}
+
+std::array<complex, 3> transfer_phasors(const record_amplitudes& a, const mounting& nominal,
+                                        double nominal_sensitivity) {
+    const double amplitude = std::abs(a.reference_accel);
+    if (!(amplitude > 0) || !std::isfinite(amplitude))
+        throw analysis_error("the record has no reference motion (|a| = 0): no transfer");
+    std::array<complex, 3> w = referred_phasors(a, nominal, nominal_sensitivity);
+    for (complex& c : w) c /= amplitude;
+    return w;
+}
+
+double phasor_sigma(double residual_rms, std::size_t samples) {
+    if (residual_rms <= 0 || samples == 0) return 0;
+    return residual_rms * std::sqrt(2.0 / static_cast<double>(samples));
+}
+
+double mean_sigma(double residual_rms, std::size_t samples) {
+    if (residual_rms <= 0 || samples == 0) return 0;
+    return residual_rms / std::sqrt(static_cast<double>(samples));
+}
+
+signed_polar to_signed_polar(complex s) {
+    // Moving the sign out maps arg(s) into [−90°, 90°]; −90° (Re s = 0, Im s < 0) is folded to
+    // +90° with a negative modulus so the interval is half-open as calibration_point promises.
+    double sign = s.real() < 0 ? -1.0 : 1.0;
+    complex unsigned_s = s * sign;
+    if (unsigned_s.real() == 0 && unsigned_s.imag() < 0) {
+        sign = -sign;
+        unsigned_s = -unsigned_s;
+    }
+    return {sign * std::abs(s), std::arg(unsigned_s) * 180.0 / std::numbers::pi};
+}
+
+}  // namespace triaxcal

@@ -1,0 +1,18 @@
+/// The axis-by-axis method plugin (Method 1): a thin adapter from the method interface to the
+/// estimator in axis_by_axis_core.
+#include "axis_by_axis_core.hpp"
+#include "triaxcal/plugin.hpp"
+
+namespace triaxcal::methods {
+
+class axis_by_axis final : public method {
+public:
+    std::vector<calibration_point> analyze(const record_set& records,
+                                           const parameter_map& params) override {
+        return analyze_axis_by_axis(records, params);
+    }
+};
+
+}  // namespace triaxcal::methods
+
+TRIAXCAL_METHOD_PLUGIN("axis-by-axis", "1.0.0", triaxcal::methods::axis_by_axis)

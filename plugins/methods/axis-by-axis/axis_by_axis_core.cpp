@@ -1,0 +1,155 @@
+#include "axis_by_axis_core.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "triaxcal/error.hpp"
+#include "triaxcal/method_support.hpp"
+
+namespace triaxcal::methods {
+
+namespace {
+
+constexpr const char* axis_names[] = {"x", "y", "z"};
+
+std::string prefix(double frequency_hz) {
+    std::ostringstream o;
+    o << "axis-by-axis at " << frequency_hz << " Hz: ";
+    return o.str();
+}
+
+/// The DUT axis (0–2) a nominal motion lies along, or −1. Nominal mountings are exact unit
+/// vectors, so the tolerance only absorbs rounding (e.g. of a record set read back from text).
+int aligned_axis(const vec3& motion) {
+    for (int j = 0; j < 3; ++j) {
+        const bool along = std::abs(std::abs(motion[j]) - 1) < 1e-9 &&
+                           std::abs(motion[(j + 1) % 3]) < 1e-9 && std::abs(motion[(j + 2) % 3]) < 1e-9;
+        if (along) return j;
+    }
+    return -1;
+}
+
+}  // namespace
+
+void estimate_axis_by_axis(std::span<const record_amplitudes> amplitudes,
+                           std::span<const mounting> mountings, const record_set_header& header,
+                           double frequency_hz, axis_by_axis_estimate& out) {
+    if (amplitudes.size() != mountings.size()) {
+        std::ostringstream o;
+        o << prefix(frequency_hz) << amplitudes.size() << " records but " << mountings.size()
+          << " mountings";
+        throw analysis_error(o.str());
+    }
+    out = axis_by_axis_estimate{};
+    out.frequency_hz = frequency_hz;
+    out.records = static_cast<int>(amplitudes.size());
+    out.phase_determined = true;
+    for (const record_amplitudes& a : amplitudes) out.phase_determined &= a.synchronized;
+
+    // Unit weights for an output axis where some record reports no residual (noise-free data).
+    std::array<bool, 3> weighted{true, true, true};
+    for (const record_amplitudes& a : amplitudes)
+        for (int i = 0; i < 3; ++i)
+            weighted[i] = weighted[i] && phasor_sigma(a.dut_residual_rms[i], a.dut_samples) > 0;
+    const auto weight = [&](const record_amplitudes& a, int i) {
+        const double s = phasor_sigma(a.dut_residual_rms[i], a.dut_samples);
+        return weighted[i] ? 1 / (s * s) : 1.0;
+    };
+
+    // Rows |A_k|·W_ik = V_ik·|A|/A = |A_k|·m_kj·S_ij, one unknown per (i, j): accumulate
+    // Σ w·x² and Σ w·x·y with x = |A_k|·m_kj (signed: a −j mounting counts as well as +j).
+    std::array<std::array<double, 3>, 3> sxx{};
+    std::array<std::array<complex, 3>, 3> sxy{};
+    std::array<int, 3> rows{0, 0, 0};
+    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+        const int j = aligned_axis(mountings[k].motion);
+        if (j < 0) {
+            std::ostringstream o;
+            const vec3& m = mountings[k].motion;
+            o << prefix(frequency_hz) << "record " << k << " was taken at a mounting whose motion ("
+              << m[0] << ", " << m[1] << ", " << m[2] << ")"
+              << (mountings[k].label.empty() ? "" : " [" + mountings[k].label + "]")
+              << " is not along a DUT axis; axis-by-axis needs every mounting to move the table "
+                 "along ±x, ±y or ±z (use matrix-lsq for inclined positions)";
+            throw analysis_error(o.str());
+        }
+        const record_amplitudes& a = amplitudes[k];
+        const double x = std::abs(a.reference_accel) * mountings[k].motion[j];
+        if (x == 0) continue;
+        ++rows[j];
+        const std::array<complex, 3> v = referred_phasors(a, mountings[k], header.nominal_sensitivity);
+        for (int i = 0; i < 3; ++i) {
+            const double w = weight(a, i);
+            sxx[i][j] += w * x * x;
+            sxy[i][j] += w * x * v[i];
+        }
+    }
+    for (int j = 0; j < 3; ++j) {
+        if (rows[j] > 0) continue;
+        throw analysis_error(prefix(frequency_hz) + "no record excites DUT axis " + axis_names[j] +
+                             " (no mounting moves the table along ±" + axis_names[j] +
+                             " with reference motion): column " + axis_names[j] +
+                             " of the sensitivity matrix (S_x" + axis_names[j] + ", S_y" +
+                             axis_names[j] + ", S_z" + axis_names[j] + ") cannot be determined");
+    }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            out.sensitivity[i][j] = sxy[i][j] / sxx[i][j];
+            if (!out.phase_determined) out.sensitivity[i][j].imag(0);
+        }
+
+    std::array<double, 3> chi2{0, 0, 0};
+    double sum_sq = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+        const record_amplitudes& a = amplitudes[k];
+        const int j = aligned_axis(mountings[k].motion);
+        const double x = std::abs(a.reference_accel) * mountings[k].motion[j];
+        if (x == 0) continue;
+        const std::array<complex, 3> v = referred_phasors(a, mountings[k], header.nominal_sensitivity);
+        for (int i = 0; i < 3; ++i) {
+            const complex r = v[i] - x * out.sensitivity[i][j];
+            chi2[i] += weight(a, i) * r.real() * r.real();
+            sum_sq += r.real() * r.real() + (out.phase_determined ? r.imag() * r.imag() : 0.0);
+            count += out.phase_determined ? 2 : 1;
+        }
+    }
+    out.residual_rms = count > 0 ? std::sqrt(sum_sq / count) : 0;
+    out.dof = rows[0] + rows[1] + rows[2] - 3;
+
+    // Variance 1/Σw·x², scaled by the reduced chi-square of the output axis when there are
+    // residual degrees of freedom: the weights come from within-record noise, the scaling lets
+    // the scatter between repeats and mountings decide the level (see matrix-lsq). Without
+    // residual freedom unit weights (noise-free data) give no covariance.
+    out.has_covariance = true;
+    for (int i = 0; i < 3; ++i) {
+        if (out.dof <= 0 && !weighted[i]) out.has_covariance = false;
+        const double scale = out.dof > 0 ? chi2[i] / out.dof : 1.0;
+        for (int j = 0; j < 3; ++j) out.variance[3 * i + j] = scale / sxx[i][j];
+    }
+    if (!out.has_covariance) out.variance.fill(0);
+}
+
+calibration_point to_calibration_point(const axis_by_axis_estimate& e) {
+    calibration_point p;
+    p.frequency_hz = e.frequency_hz;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            const signed_polar s = to_signed_polar(e.sensitivity[i][j]);
+            p.sensitivity[i][j] = s.modulus;
+            if (e.phase_determined) p.phase_deg[i][j] = s.phase_deg;
+        }
+    p.residual_rms = e.residual_rms;
+    p.condition_number = 1;
+    p.records = e.records;
+    p.dof = e.dof;
+    if (!e.has_covariance) return p;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) p.parameters.push_back(std::string("S_") + axis_names[i] + axis_names[j]);
+    p.covariance.assign(81, 0.0);
+    for (int q = 0; q < 9; ++q) p.covariance[static_cast<std::size_t>(q * 9 + q)] = e.variance[q];
+    return p;
+}
+
+}  // namespace triaxcal::methods

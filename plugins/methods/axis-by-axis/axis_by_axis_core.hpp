@@ -1,0 +1,50 @@
+#pragma once
+/// Method 1 (ISO 16063 style; D'Emilia et al. 2018, Eqs. 1–3): each DUT axis in turn along the
+/// table's motion. Column j of S comes from the mountings that move the table along ±j:
+/// S[:, j] = W / m_j, by least squares over those mountings and their repeats. Gives the three
+/// main and the six transverse sensitivities; offsets are not part of this method.
+///
+/// The core works on per-record amplitudes and nominal mountings (not samples), allocates
+/// nothing and returns fixed-size storage, so the Monte Carlo engine can re-run it cheaply.
+#include <array>
+#include <span>
+#include <vector>
+
+#include "triaxcal/geometry.hpp"
+#include "triaxcal/parameters.hpp"
+#include "triaxcal/record.hpp"
+#include "triaxcal/result.hpp"
+#include "triaxcal/signal.hpp"
+
+namespace triaxcal::methods {
+
+/// The estimate at one frequency. Parameters are the in-phase sensitivities S_xx, S_xy, …, S_zz
+/// (index 3·i + j); each comes from its own records and output channel, so their covariance
+/// is diagonal.
+struct axis_by_axis_estimate {
+    double frequency_hz = 0;
+    std::array<std::array<complex, 3>, 3> sensitivity{};  ///< S (row = output axis)
+    bool phase_determined = false;    ///< false when a record is on the DUT's own clock
+    std::array<double, 9> variance{}; ///< of Re S_ij; meaningful only when has_covariance
+    bool has_covariance = false;
+    double residual_rms = 0;          ///< rms of the AC residuals (in-phase and quadrature)
+    int records = 0;
+    int dof = 0;                      ///< per output axis: AC rows − 3
+};
+
+/// Estimate S at one frequency from the records taken there (`amplitudes[k]` at nominal
+/// mounting `mountings[k]`). Throws analysis_error when a mounting's motion is not along a DUT
+/// axis or when some DUT axis is never excited.
+void estimate_axis_by_axis(std::span<const record_amplitudes> amplitudes,
+                           std::span<const mounting> mountings, const record_set_header& header,
+                           double frequency_hz, axis_by_axis_estimate& out);
+
+/// The estimate as the results record reports it (condition number 1: each entry is a
+/// one-unknown fit).
+calibration_point to_calibration_point(const axis_by_axis_estimate& e);
+
+/// The whole method: group by frequency, estimate amplitudes (`estimator` parameter), estimate.
+std::vector<calibration_point> analyze_axis_by_axis(const record_set& records,
+                                                    const parameter_map& params);
+
+}  // namespace triaxcal::methods

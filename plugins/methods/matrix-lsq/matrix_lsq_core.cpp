@@ -1,0 +1,301 @@
+#include "matrix_lsq_core.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "triaxcal/error.hpp"
+#include "triaxcal/method_support.hpp"
+
+namespace triaxcal::methods {
+
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using Eigen::Matrix4d;
+using Eigen::Vector4d;
+
+/// Singular values of the motion matrix below this fraction of the largest count as zero (the
+/// same tolerance as geometry's motion_rank).
+constexpr double rank_tolerance = 1e-6;
+/// A scaled normal matrix whose eigenvalue ratio is below this is rank-deficient: its design's
+/// singular values differ by more than 1e6, the same tolerance as for the motion directions.
+constexpr double normal_rcond_tolerance = rank_tolerance * rank_tolerance;
+
+std::string prefix(double frequency_hz) {
+    std::ostringstream o;
+    o << "matrix-lsq at " << frequency_hz << " Hz: ";
+    return o.str();
+}
+
+std::string direction(const Vector3d& v) {
+    std::ostringstream o;
+    o.precision(3);
+    o << std::fixed << "(";
+    for (int i = 0; i < 3; ++i) o << (i ? ", " : "") << (std::abs(v(i)) < 5e-4 ? 0.0 : v(i));
+    o << ")";
+    return o.str();
+}
+
+int distinct_positions(std::span<const mounting> ms) {
+    int count = 0;
+    for (std::size_t k = 0; k < ms.size(); ++k) {
+        bool seen = false;
+        for (std::size_t l = 0; l < k && !seen; ++l) {
+            double d = 0;
+            for (int i = 0; i < 3; ++i) d += std::abs(ms[k].motion[i] - ms[l].motion[i]);
+            seen = d < 1e-9;
+        }
+        count += seen ? 0 : 1;
+    }
+    return count;
+}
+
+/// Check the motion directions (rank 3, condition) and return their condition number.
+double check_motion(std::span<const mounting> ms, double frequency_hz, double max_condition) {
+    Matrix3d gram = Matrix3d::Zero();
+    for (const mounting& m : ms) {
+        const Vector3d v(m.motion[0], m.motion[1], m.motion[2]);
+        gram += v * v.transpose();
+    }
+    const Eigen::SelfAdjointEigenSolver<Matrix3d> es(gram);
+    // Eigenvalues of MᵀM are the squared singular values of M, in increasing order.
+    const Vector3d sv = es.eigenvalues().cwiseMax(0.0).cwiseSqrt();
+    int rank = 0;
+    for (int i = 0; i < 3; ++i) rank += sv(i) > rank_tolerance * sv(2) ? 1 : 0;
+    if (sv(2) == 0) rank = 0;
+    if (rank < 3) {
+        std::ostringstream o;
+        o << prefix(frequency_hz) << "the " << distinct_positions(ms) << " positions' motion directions ";
+        if (rank == 2)
+            o << "span only a plane (rank 2): the sensitivity to the axis normal to it (DUT direction "
+              << direction(es.eigenvectors().col(0)) << ") cannot be determined";
+        else if (rank == 1)
+            o << "span only a line (rank 1): the sensitivities to the two directions normal to it "
+                 "cannot be determined";
+        else
+            o << "are all zero (rank 0): nothing can be determined";
+        o << "; matrix-lsq needs motion directions that span three dimensions";
+        throw analysis_error(o.str());
+    }
+    const double condition = sv(2) / sv(0);
+    if (condition > max_condition) {
+        std::ostringstream o;
+        o << prefix(frequency_hz) << "the " << distinct_positions(ms)
+          << " positions' motion directions are ill-conditioned (condition number " << condition
+          << " > max_condition " << max_condition << "): the least-squares solution would amplify "
+          << "amplitude and angle errors up to " << condition << "-fold along DUT direction "
+          << direction(es.eigenvectors().col(0))
+          << "; spread the positions further apart or raise max_condition";
+        throw analysis_error(o.str());
+    }
+    return condition;
+}
+
+/// Solution of a normal system N·p = b, solved on its Jacobi-equilibrated form (columns of the
+/// design scaled to unit norm, so rows in m/s² and in g-units weigh alike in the rank test).
+template <int D>
+struct normal_solution {
+    Eigen::Matrix<double, D, 1> p;
+    Eigen::Matrix<double, D, D> inverse;
+    double rcond = 0;  ///< smallest / largest eigenvalue of the scaled normal matrix
+};
+
+template <int D>
+bool solve_normal(const Eigen::Matrix<double, D, D>& n, const Eigen::Matrix<double, D, 1>& b,
+                  normal_solution<D>& out) {
+    const Eigen::Matrix<double, D, 1> d = n.diagonal();
+    if (!(d.minCoeff() > 0) || !d.allFinite()) {
+        out.rcond = 0;
+        return false;
+    }
+    const Eigen::Matrix<double, D, 1> scale = d.cwiseSqrt().cwiseInverse();
+    const Eigen::Matrix<double, D, D> scaled = scale.asDiagonal() * n * scale.asDiagonal();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, D, D>> es(scaled);
+    const Eigen::Matrix<double, D, 1> ev = es.eigenvalues();
+    out.rcond = ev(0) / ev(D - 1);
+    if (!(out.rcond > normal_rcond_tolerance)) return false;
+    out.inverse = scale.asDiagonal() * es.eigenvectors() * ev.cwiseInverse().asDiagonal() *
+                  es.eigenvectors().transpose() * scale.asDiagonal();
+    out.p = out.inverse * b;
+    return true;
+}
+
+/// Per output axis: normal equations of the in-phase problem (unknowns s_i and q_i; the q
+/// column is left empty for an AC-coupled DUT) and of the quadrature problem (unknowns s'_i).
+struct axis_normals {
+    Matrix4d in_phase = Matrix4d::Zero();
+    Vector4d in_phase_rhs = Vector4d::Zero();
+    Matrix3d quadrature = Matrix3d::Zero();
+    Vector3d quadrature_rhs = Vector3d::Zero();
+};
+
+enum class design { joint, ac, quadrature };
+
+[[noreturn]] void throw_rank_deficient(double frequency_hz, int axis, double rcond, int dead,
+                                       std::size_t records, design which) {
+    static constexpr const char* names = "xyz";
+    std::ostringstream o;
+    o << prefix(frequency_hz) << "the "
+      << (which == design::joint ? "joint AC and DC" : which == design::ac ? "AC" : "quadrature")
+      << " design for output axis " << names[axis] << " is rank-deficient (reciprocal condition "
+      << rcond << " of its scaled normal matrix): the records cannot separate its unknowns";
+    if (dead > 0)
+        o << "; " << dead << " of the " << records << " records have no reference motion (|a| = 0)";
+    throw analysis_error(o.str());
+}
+
+}  // namespace
+
+void estimate_matrix_lsq(std::span<const record_amplitudes> amplitudes,
+                         std::span<const mounting> mountings, const record_set_header& header,
+                         double frequency_hz, const matrix_lsq_options& options,
+                         matrix_lsq_estimate& out) {
+    if (amplitudes.size() != mountings.size()) {
+        std::ostringstream o;
+        o << prefix(frequency_hz) << amplitudes.size() << " records but " << mountings.size()
+          << " mountings";
+        throw analysis_error(o.str());
+    }
+    out = matrix_lsq_estimate{};
+    out.frequency_hz = frequency_hz;
+    out.records = static_cast<int>(amplitudes.size());
+    out.condition_number = check_motion(mountings, frequency_hz, options.max_condition);
+
+    const bool dc = header.dc_response;
+    const double g = header.gravity_mps2;
+    const int unknowns = dc ? 4 : 3;
+    out.has_offset = dc;
+    out.parameter_count = dc ? 12 : 9;
+    out.phase_determined = true;
+    for (const record_amplitudes& a : amplitudes) out.phase_determined &= a.synchronized;
+
+    // Weights 1/σ² from each record's fit noise; unit weights for an axis where some record
+    // reports no residual (noise-free data), since 1/0 would make that record all there is.
+    std::array<bool, 3> weighted{true, true, true};
+    for (const record_amplitudes& a : amplitudes)
+        for (int i = 0; i < 3; ++i)
+            weighted[i] = weighted[i] && phasor_sigma(a.dut_residual_rms[i], a.dut_samples) > 0;
+    const auto ac_weight = [&](const record_amplitudes& a, int i) {
+        const double s = phasor_sigma(a.dut_residual_rms[i], a.dut_samples);
+        return weighted[i] ? 1 / (s * s) : 1.0;
+    };
+    const auto dc_weight = [&](const record_amplitudes& a, int i) {
+        const double s = mean_sigma(a.dut_residual_rms[i], a.dut_samples);
+        return weighted[i] ? 1 / (s * s) : 1.0;
+    };
+
+    std::array<axis_normals, 3> normals{};
+    int ac_rows = 0, dead = 0;
+    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+        const record_amplitudes& a = amplitudes[k];
+        const mounting& m = mountings[k];
+        const double amp = std::abs(a.reference_accel);
+        const std::array<complex, 3> v = referred_phasors(a, m, header.nominal_sensitivity);
+        const Vector4d x_ac(amp * m.motion[0], amp * m.motion[1], amp * m.motion[2], 0);
+        const Vector4d x_dc(g * m.up[0], g * m.up[1], g * m.up[2], 1);
+        if (amp > 0) ++ac_rows; else ++dead;
+        for (int i = 0; i < 3; ++i) {
+            axis_normals& n = normals[i];
+            const double w = ac_weight(a, i);
+            n.in_phase.noalias() += w * x_ac * x_ac.transpose();
+            n.in_phase_rhs += w * v[i].real() * x_ac;
+            if (out.phase_determined) {
+                n.quadrature.noalias() += w * x_ac.head<3>() * x_ac.head<3>().transpose();
+                n.quadrature_rhs += w * v[i].imag() * x_ac.head<3>();
+            }
+            if (dc) {
+                const double wd = dc_weight(a, i);
+                n.in_phase.noalias() += wd * x_dc * x_dc.transpose();
+                n.in_phase_rhs += wd * a.dut_dc[i] * x_dc;
+            }
+        }
+    }
+    const int in_phase_rows = ac_rows + (dc ? out.records : 0);
+    out.dof = in_phase_rows - unknowns;
+
+    std::array<normal_solution<4>, 3> joint{};
+    std::array<normal_solution<3>, 3> ac_only{};
+    std::array<normal_solution<3>, 3> quad{};
+    for (int i = 0; i < 3; ++i) {
+        const axis_normals& n = normals[i];
+        bool ok = false;
+        if (dc) {
+            ok = solve_normal<4>(n.in_phase, n.in_phase_rhs, joint[i]);
+        } else {
+            ok = solve_normal<3>(n.in_phase.topLeftCorner<3, 3>(), n.in_phase_rhs.head<3>(), ac_only[i]);
+            joint[i].rcond = ac_only[i].rcond;
+            joint[i].p << ac_only[i].p, 0;
+            joint[i].inverse.setZero();
+            joint[i].inverse.topLeftCorner<3, 3>() = ac_only[i].inverse;
+        }
+        if (!ok)
+            throw_rank_deficient(frequency_hz, i, joint[i].rcond, dead, amplitudes.size(),
+                                 dc ? design::joint : design::ac);
+        if (out.phase_determined && !solve_normal<3>(n.quadrature, n.quadrature_rhs, quad[i]))
+            throw_rank_deficient(frequency_hz, i, quad[i].rcond, dead, amplitudes.size(),
+                                 design::quadrature);
+    }
+
+    // Residuals: weighted (χ² of the in-phase fit, per axis) and plain (residual_rms).
+    std::array<double, 3> chi2{0, 0, 0};
+    double sum_sq = 0;
+    int residual_count = 0;
+    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+        const record_amplitudes& a = amplitudes[k];
+        const mounting& m = mountings[k];
+        const double amp = std::abs(a.reference_accel);
+        const std::array<complex, 3> v = referred_phasors(a, m, header.nominal_sensitivity);
+        const Vector3d x(amp * m.motion[0], amp * m.motion[1], amp * m.motion[2]);
+        const Vector3d u(g * m.up[0], g * m.up[1], g * m.up[2]);
+        for (int i = 0; i < 3; ++i) {
+            if (amp > 0) {
+                const double r = v[i].real() - x.dot(joint[i].p.head<3>());
+                chi2[i] += ac_weight(a, i) * r * r;
+                sum_sq += r * r;
+                ++residual_count;
+                if (out.phase_determined) {
+                    const double rq = v[i].imag() - x.dot(quad[i].p);
+                    sum_sq += rq * rq;
+                    ++residual_count;
+                }
+            }
+            if (dc) {
+                const double r = a.dut_dc[i] - u.dot(joint[i].p.head<3>()) - joint[i].p(3);
+                chi2[i] += dc_weight(a, i) * r * r;
+                sum_sq += r * r;
+                ++residual_count;
+            }
+        }
+    }
+    out.residual_rms = residual_count > 0 ? std::sqrt(sum_sq / residual_count) : 0;
+
+    // Covariance (XᵀWX)⁻¹, scaled by the reduced chi-square when there are residual degrees of
+    // freedom. The weights come from each record's own fit residual, which sees white noise
+    // within a record but not what changes between records (mounting angle, table transverse
+    // motion, distortion, drift); scaling by χ²/dof makes the covariance follow the scatter the
+    // positions actually show, and the weights only set the relative trust between rows. When
+    // the weights are right χ²/dof averages 1 and the scaling changes nothing on average. With
+    // unit weights (noise-free records) the unscaled inverse has no unit, so no covariance is
+    // reported when there is no residual freedom to scale it with.
+    out.has_covariance = true;
+    for (int i = 0; i < 3; ++i) {
+        if (out.dof <= 0 && !weighted[i]) out.has_covariance = false;
+        const double scale = out.dof > 0 ? chi2[i] / out.dof : 1.0;
+        for (int r = 0; r < unknowns; ++r)
+            for (int c = 0; c < unknowns; ++c) {
+                const int pr = r < 3 ? 3 * i + r : 9 + i;
+                const int pc = c < 3 ? 3 * i + c : 9 + i;
+                out.covariance[pr * 12 + pc] = scale * joint[i].inverse(r, c);
+            }
+        for (int j = 0; j < 3; ++j)
+            out.sensitivity[i][j] =
+                complex(joint[i].p(j), out.phase_determined ? quad[i].p(j) : 0.0);
+        if (dc) out.offset[i] = joint[i].p(3);
+    }
+    if (!out.has_covariance) out.covariance.fill(0);
+}
+
+}  // namespace triaxcal::methods

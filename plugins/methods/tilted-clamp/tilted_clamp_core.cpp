@@ -1,0 +1,149 @@
+#include "tilted_clamp_core.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+#include "triaxcal/error.hpp"
+#include "triaxcal/method_support.hpp"
+
+namespace triaxcal::methods {
+
+namespace {
+
+constexpr const char* axis_names[] = {"x", "y", "z"};
+
+std::string prefix(double frequency_hz) {
+    std::ostringstream o;
+    o << "tilted-clamp at " << frequency_hz << " Hz: ";
+    return o.str();
+}
+
+std::string describe(const mounting& m) {
+    std::ostringstream o;
+    o << "motion (" << m.motion[0] << ", " << m.motion[1] << ", " << m.motion[2] << ")";
+    if (!m.label.empty()) o << " [" << m.label << "]";
+    return o.str();
+}
+
+/// A motion component below this (of a unit vector) leaves its axis unexcited: dividing by it
+/// would turn rounding into a sensitivity.
+constexpr double min_projection = 1e-6;
+
+}  // namespace
+
+void estimate_tilted_clamp(std::span<const record_amplitudes> amplitudes,
+                           std::span<const mounting> mountings, const record_set_header& header,
+                           double frequency_hz, tilted_clamp_estimate& out) {
+    if (amplitudes.size() != mountings.size() || amplitudes.empty()) {
+        std::ostringstream o;
+        o << prefix(frequency_hz) << amplitudes.size() << " records but " << mountings.size()
+          << " mountings";
+        throw analysis_error(o.str());
+    }
+    out = tilted_clamp_estimate{};
+    out.frequency_hz = frequency_hz;
+    out.records = static_cast<int>(amplitudes.size());
+    const mounting& clamp = mountings.front();
+    out.motion = clamp.motion;
+    for (const mounting& m : mountings) {
+        double d = 0;
+        for (int i = 0; i < 3; ++i) d += std::abs(m.motion[i] - clamp.motion[i]);
+        if (d > 1e-9)
+            throw analysis_error(prefix(frequency_hz) + "the records come from more than one mounting (" +
+                                 describe(clamp) + " and " + describe(m) +
+                                 "); tilted-clamp uses exactly one inclined mounting (use matrix-lsq "
+                                 "for several positions)");
+    }
+    for (int i = 0; i < 3; ++i)
+        if (!(std::abs(clamp.motion[i]) > min_projection))
+            throw analysis_error(prefix(frequency_hz) + "the mounting's " + describe(clamp) +
+                                 " has no " + axis_names[i] + " component, so DUT axis " +
+                                 axis_names[i] + " is not excited and S_" + axis_names[i] +
+                                 axis_names[i] + " cannot be determined; tilted-clamp needs a "
+                                 "motion with three non-zero components");
+    out.phase_determined = true;
+    for (const record_amplitudes& a : amplitudes) out.phase_determined &= a.synchronized;
+
+    std::array<bool, 3> weighted{true, true, true};
+    for (const record_amplitudes& a : amplitudes)
+        for (int i = 0; i < 3; ++i)
+            weighted[i] = weighted[i] && phasor_sigma(a.dut_residual_rms[i], a.dut_samples) > 0;
+    const auto weight = [&](const record_amplitudes& a, int i) {
+        const double s = phasor_sigma(a.dut_residual_rms[i], a.dut_samples);
+        return weighted[i] ? 1 / (s * s) : 1.0;
+    };
+
+    // Rows |A_k|·W_ik = |A_k|·m_i·S_ii: one unknown per output axis, least squares over repeats.
+    std::array<double, 3> sxx{0, 0, 0};
+    std::array<complex, 3> sxy{};
+    int rows = 0;
+    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+        const record_amplitudes& a = amplitudes[k];
+        const double amp = std::abs(a.reference_accel);
+        if (!(amp > 0)) continue;
+        ++rows;
+        const std::array<complex, 3> v = referred_phasors(a, clamp, header.nominal_sensitivity);
+        for (int i = 0; i < 3; ++i) {
+            const double x = amp * clamp.motion[i], w = weight(a, i);
+            sxx[i] += w * x * x;
+            sxy[i] += w * x * v[i];
+        }
+    }
+    if (rows == 0)
+        throw analysis_error(prefix(frequency_hz) + "none of the " + std::to_string(out.records) +
+                             " records has reference motion (|a| = 0): nothing can be determined");
+    for (int i = 0; i < 3; ++i) {
+        out.main[i] = sxy[i] / sxx[i];
+        if (!out.phase_determined) out.main[i].imag(0);
+    }
+
+    std::array<double, 3> chi2{0, 0, 0};
+    double sum_sq = 0;
+    int count = 0;
+    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+        const record_amplitudes& a = amplitudes[k];
+        const double amp = std::abs(a.reference_accel);
+        if (!(amp > 0)) continue;
+        const std::array<complex, 3> v = referred_phasors(a, clamp, header.nominal_sensitivity);
+        for (int i = 0; i < 3; ++i) {
+            const complex r = v[i] - amp * clamp.motion[i] * out.main[i];
+            chi2[i] += weight(a, i) * r.real() * r.real();
+            sum_sq += r.real() * r.real() + (out.phase_determined ? r.imag() * r.imag() : 0.0);
+            count += out.phase_determined ? 2 : 1;
+        }
+    }
+    out.residual_rms = count > 0 ? std::sqrt(sum_sq / count) : 0;
+    out.dof = rows - 1;
+
+    // Variance 1/Σw·x², scaled by the reduced chi-square over the repeats when there are any
+    // (the weights see within-record noise; the repeats show the rest). Without residual freedom
+    // unit weights (noise-free data) give no covariance.
+    out.has_covariance = true;
+    for (int i = 0; i < 3; ++i) {
+        if (out.dof <= 0 && !weighted[i]) out.has_covariance = false;
+        out.variance[i] = (out.dof > 0 ? chi2[i] / out.dof : 1.0) / sxx[i];
+    }
+    if (!out.has_covariance) out.variance.fill(0);
+}
+
+calibration_point to_calibration_point(const tilted_clamp_estimate& e) {
+    calibration_point p;
+    p.frequency_hz = e.frequency_hz;
+    for (int i = 0; i < 3; ++i) {
+        const signed_polar s = to_signed_polar(e.main[i]);
+        p.sensitivity[i][i] = s.modulus;
+        if (e.phase_determined) p.phase_deg[i][i] = s.phase_deg;
+    }
+    p.residual_rms = e.residual_rms;
+    p.condition_number = 1;
+    p.records = e.records;
+    p.dof = e.dof;
+    if (!e.has_covariance) return p;
+    p.parameters = {"S_xx", "S_yy", "S_zz"};
+    p.covariance.assign(9, 0.0);
+    for (int i = 0; i < 3; ++i) p.covariance[static_cast<std::size_t>(4 * i)] = e.variance[i];
+    return p;
+}
+
+}  // namespace triaxcal::methods

@@ -1,0 +1,51 @@
+#pragma once
+/// Method 2 (D'Emilia et al. 2018, Eqs. 4–6): one inclined-clamp mounting excites the three DUT
+/// axes at once; S_ii = W_i / m_i with the real projections m of the clamp (at θ = 35°,
+/// α = 45°: 0.5792, 0.5792, 0.5736 — never assumed equal). The transverse sensitivities are
+/// not determined, and they bias what is measured: W_i / m_i = S_ii + Σ_{j≠i} S_ij·m_j / m_i
+/// (Eq. 19 with the real projections).
+///
+/// The core works on per-record amplitudes and the nominal mounting, allocates nothing and
+/// returns fixed-size storage, so the Monte Carlo engine can re-run it cheaply.
+#include <array>
+#include <span>
+#include <vector>
+
+#include "triaxcal/geometry.hpp"
+#include "triaxcal/parameters.hpp"
+#include "triaxcal/record.hpp"
+#include "triaxcal/result.hpp"
+#include "triaxcal/signal.hpp"
+
+namespace triaxcal::methods {
+
+/// The estimate at one frequency. Parameters are the in-phase main sensitivities S_xx, S_yy,
+/// S_zz; each from its own output channel, so their covariance is diagonal.
+struct tilted_clamp_estimate {
+    double frequency_hz = 0;
+    std::array<complex, 3> main{};     ///< S_xx, S_yy, S_zz as measured (transverse bias included)
+    bool phase_determined = false;     ///< false when a record is on the DUT's own clock
+    vec3 motion{0, 0, 0};              ///< the clamp's motion direction the estimate divided by
+    std::array<double, 3> variance{};  ///< of Re S_ii; meaningful only when has_covariance
+    bool has_covariance = false;
+    double residual_rms = 0;           ///< rms of the AC residuals (in-phase and quadrature)
+    int records = 0;
+    int dof = 0;                       ///< per output axis: AC rows − 1
+};
+
+/// Estimate the main sensitivities at one frequency from the records taken there, all at one
+/// nominal mounting. Throws analysis_error when the records come from more than one mounting
+/// or the motion has a zero component (that axis is not excited).
+void estimate_tilted_clamp(std::span<const record_amplitudes> amplitudes,
+                           std::span<const mounting> mountings, const record_set_header& header,
+                           double frequency_hz, tilted_clamp_estimate& out);
+
+/// The estimate as the results record reports it: off-diagonal entries empty (not determined),
+/// condition number 1.
+calibration_point to_calibration_point(const tilted_clamp_estimate& e);
+
+/// The whole method: group by frequency, estimate amplitudes (`estimator` parameter), estimate.
+std::vector<calibration_point> analyze_tilted_clamp(const record_set& records,
+                                                    const parameter_map& params);
+
+}  // namespace triaxcal::methods
