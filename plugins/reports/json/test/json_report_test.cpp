@@ -1,0 +1,179 @@
+// results.json from a hand-built calibration_result, read back and compared exactly: the format
+// promises full double precision, so every number must come back bit for bit.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "registry/registry.hpp"
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+using namespace triaxcal;
+
+namespace {
+
+fs::path plugin_dir() { return fs::path(TRIAXCAL_BINARY_DIR) / TRIAXCAL_PLUGIN_SUBDIR / "json"; }
+
+fs::path fresh_output_dir() {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const fs::path dir = fs::temp_directory_path() /
+                         ("triaxcal-json-" + std::to_string(getpid())) / info->name();
+    fs::remove_all(dir);
+    return dir;
+}
+
+run_info sample_run(const fs::path& out) {
+    run_info run;
+    run.procedure = "procedures/method3-matrix.yaml";
+    run.output_dir = out.string();
+    run.bench_id = "sim-lf-bench";
+    run.dut_id = "MEMS-SIM-0001";
+    run.method = "matrix-lsq";
+    run.seed = 18446744073709551615ull;  // the largest seed must survive as an integer
+    run.started_utc = "2026-12-13T14:00:00Z";
+    run.triaxcal_version = "0.1.0";
+    return run;
+}
+
+/// Values chosen to need all 17 significant digits, or to be extreme.
+calibration_result sample_result() {
+    calibration_result r;
+    r.method = "matrix-lsq";
+    r.dut_id = "MEMS-SIM-0001";
+    r.unit = "m/s^2 per m/s^2";
+    r.outcome = verdict::fail;
+    r.notes = {"fail: S_xx 5.2 % from nominal", "note: 0.2 Hz clipped"};
+
+    calibration_point full;
+    full.frequency_hz = 0.2;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            full.sensitivity[i][j] = (i == j ? 1.0 : 0.01) + (i * 3 + j) / 3.0e7;
+            full.phase_deg[i][j] = -89.99999999999999 + i + j / 7.0;
+        }
+    full.offset = vec3{0.1, -1.0 / 3.0, 2.5e-300};
+    full.residual_rms = 0.020000000000000004;
+    full.condition_number = 1.0000000000000002;
+    full.records = 4;
+    full.dof = 4;
+    full.parameters = {"S_xx", "q_x"};
+    full.covariance = {1e-10, -3.3333333333333335e-12, -3.3333333333333335e-12, 4.9e-324};
+
+    calibration_point sparse;  // a tilted-clamp-like point: diagonal only, no phase, no offset
+    sparse.frequency_hz = 6;
+    sparse.sensitivity[0][0] = 1.0121000000000002;
+    sparse.sensitivity[1][1] = -0.98709999999999998;
+    sparse.sensitivity[2][2] = 1.7976931348623157e308;
+    sparse.condition_number = 1;
+    sparse.records = 3;
+    r.points = {full, sparse};
+    return r;
+}
+
+json write_and_read(const run_info& run, const calibration_result& r, double indent) {
+    registry::plugin_registry plugins({plugin_dir()});
+    parameter_map settings;
+    settings.set("indent", indent);
+    plugins.make_report("json", settings)->on_result(run, r);
+    std::ifstream in(fs::path(run.output_dir) / "results.json");
+    return json::parse(in);
+}
+
+void expect_matrix(const json& j, const optional_mat3& m, const std::string& what) {
+    ASSERT_TRUE(j.is_array() && j.size() == 3) << what;
+    for (int i = 0; i < 3; ++i)
+        for (int k = 0; k < 3; ++k) {
+            if (m[i][k]) EXPECT_EQ(j[i][k].get<double>(), *m[i][k]) << what << i << k;
+            else EXPECT_TRUE(j[i][k].is_null()) << what << i << k;
+        }
+}
+
+}  // namespace
+
+TEST(json_report, round_trips_every_field_exactly) {
+    const fs::path out = fresh_output_dir();
+    const run_info run = sample_run(out);
+    const calibration_result r = sample_result();
+    const json j = write_and_read(run, r, 2);
+
+    EXPECT_EQ(j["format"], "triaxcal-results/1");
+    EXPECT_EQ(j["method"], "matrix-lsq");
+    EXPECT_EQ(j["dut"]["id"], "MEMS-SIM-0001");
+    EXPECT_EQ(j["unit"], "m/s^2 per m/s^2");
+    EXPECT_EQ(j["verdict"], "fail");
+    EXPECT_EQ(j["notes"].get<std::vector<std::string>>(), r.notes);
+    EXPECT_EQ(j["run"]["procedure"], run.procedure);
+    EXPECT_EQ(j["run"]["bench"], "sim-lf-bench");
+    EXPECT_EQ(j["run"]["seed"].get<unsigned long long>(), run.seed);
+    EXPECT_EQ(j["run"]["started_utc"], run.started_utc);
+    EXPECT_EQ(j["run"]["triaxcal_version"], "0.1.0");
+
+    ASSERT_EQ(j["points"].size(), 2u);
+    for (std::size_t n = 0; n < 2; ++n) {
+        const json& p = j["points"][n];
+        const calibration_point& e = r.points[n];
+        EXPECT_EQ(p["frequency_hz"].get<double>(), e.frequency_hz);
+        expect_matrix(p["sensitivity"], e.sensitivity, "sensitivity");
+        expect_matrix(p["phase_deg"], e.phase_deg, "phase_deg");
+        EXPECT_EQ(p["fit"]["residual_rms"].get<double>(), e.residual_rms);
+        EXPECT_EQ(p["fit"]["condition_number"].get<double>(), e.condition_number);
+        EXPECT_EQ(p["fit"]["records"].get<int>(), e.records);
+        EXPECT_EQ(p["fit"]["dof"].get<int>(), e.dof);
+        EXPECT_EQ(p["parameters"].get<std::vector<std::string>>(), e.parameters);
+    }
+    const json& full = j["points"][0];
+    ASSERT_TRUE(full["offset"].is_array());
+    EXPECT_EQ(full["offset"].get<std::vector<double>>(),
+              std::vector<double>(r.points[0].offset->begin(), r.points[0].offset->end()));
+    ASSERT_EQ(full["covariance"].size(), 2u);
+    EXPECT_EQ(full["covariance"][0].get<std::vector<double>>(),
+              (std::vector<double>{1e-10, -3.3333333333333335e-12}));
+    EXPECT_EQ(full["covariance"][1].get<std::vector<double>>(),
+              (std::vector<double>{-3.3333333333333335e-12, 4.9e-324}));
+
+    const json& sparse = j["points"][1];
+    EXPECT_TRUE(sparse["offset"].is_null());
+    EXPECT_FALSE(sparse.contains("covariance"));  // omitted when the method gives none
+    EXPECT_TRUE(sparse["parameters"].is_array() && sparse["parameters"].empty());
+    EXPECT_FALSE(fs::exists(out / "results.json.part"));
+    fs::remove_all(out);
+}
+
+TEST(json_report, non_finite_numbers_become_null_and_indent_zero_is_one_line) {
+    const fs::path out = fresh_output_dir();
+    calibration_result r = sample_result();
+    r.points[1].condition_number = std::numeric_limits<double>::infinity();
+    r.points[1].residual_rms = std::nan("");
+    const json j = write_and_read(sample_run(out), r, 0);
+    EXPECT_TRUE(j["points"][1]["fit"]["condition_number"].is_null());
+    EXPECT_TRUE(j["points"][1]["fit"]["residual_rms"].is_null());
+
+    std::ifstream in(out / "results.json");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1);
+    EXPECT_EQ(text.back(), '\n');
+    fs::remove_all(out);
+}
+
+TEST(json_report, covariance_not_matching_the_parameters_is_refused) {
+    const fs::path out = fresh_output_dir();
+    calibration_result r = sample_result();
+    r.points[0].covariance.pop_back();  // 3 entries for 2 parameters
+    registry::plugin_registry plugins({plugin_dir()});
+    parameter_map settings;
+    settings.set("indent", 2.0);
+    const auto report = plugins.make_report("json", settings);
+    try {
+        report->on_result(sample_run(out), r);
+        ADD_FAILURE() << "a 3-entry covariance for 2 parameters was written";
+    } catch (const triaxcal::error& e) {
+        EXPECT_NE(std::string(e.what()).find("3 covariance entries for 2 parameters"),
+                  std::string::npos) << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out / "results.json"));
+    fs::remove_all(out);
+}
