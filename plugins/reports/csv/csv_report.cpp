@@ -1,0 +1,67 @@
+// The csv report: results.csv with the header
+//     frequency_hz,output_axis,acceleration_axis,sensitivity,phase_deg
+// nine rows per frequency (output axis x, y, z by acceleration axis x, y, z; empty cells where
+// the method determined nothing) and, for DC-responding DUTs, three rows with acceleration_axis
+// "offset" (the offset in the sensitivity column). Numbers are the shortest text that reads back
+// as the same double.
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "triaxcal/error.hpp"
+#include "triaxcal/plugin.hpp"
+
+namespace {
+
+constexpr const char* axis_names[] = {"x", "y", "z"};
+
+/// Shortest round-trip decimal; empty for a value not determined (or not finite).
+std::string cell(std::optional<double> v) {
+    if (!v || !std::isfinite(*v)) return {};
+    char buffer[32];
+    const auto end = std::to_chars(buffer, buffer + sizeof buffer, *v).ptr;
+    return std::string(buffer, end);
+}
+
+std::string results_csv(const triaxcal::calibration_result& r) {
+    std::ostringstream out;
+    out << "frequency_hz,output_axis,acceleration_axis,sensitivity,phase_deg\n";
+    for (const auto& p : r.points) {
+        const std::string f = cell(p.frequency_hz);
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j)
+                out << f << ',' << axis_names[i] << ',' << axis_names[j] << ','
+                    << cell(p.sensitivity[i][j]) << ',' << cell(p.phase_deg[i][j]) << '\n';
+        if (p.offset)
+            for (int i = 0; i < 3; ++i)
+                out << f << ',' << axis_names[i] << ",offset," << cell((*p.offset)[i]) << ",\n";
+    }
+    return out.str();
+}
+
+class csv_report final : public triaxcal::report {
+public:
+    explicit csv_report(const triaxcal::parameter_map&) {}
+
+    void on_result(const triaxcal::run_info& run, const triaxcal::calibration_result& r) override {
+        namespace fs = std::filesystem;
+        const fs::path dir(run.output_dir);
+        const fs::path file = dir / "results.csv", partial = dir / "results.csv.part";
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        {
+            std::ofstream out(partial, std::ios::binary);
+            out << results_csv(r);
+            if (!out.flush()) throw triaxcal::error("csv report: cannot write " + partial.string());
+        }
+        // Written aside and renamed, so a reader never sees half a results file.
+        fs::rename(partial, file, ec);
+        if (ec) throw triaxcal::error("csv report: cannot create " + file.string() + ": " + ec.message());
+    }
+};
+
+}  // namespace
+
+TRIAXCAL_REPORT_PLUGIN("csv", "1.0.0", csv_report)
