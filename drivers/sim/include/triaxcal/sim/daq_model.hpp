@@ -8,7 +8,7 @@
 
 namespace triaxcal::sim {
 
-struct daq_settings {
+struct TRIAXCAL_API daq_settings {
     double sample_rate_hz = 1000;
     int bits = 24;
     double range_v = 10;            ///< input range ±range_v

@@ -37,7 +37,7 @@ struct envelope {
 };
 
 /// One excitation from ramp-up to rest. Runs of one table never overlap in time.
-struct table_run {
+struct TRIAXCAL_API table_run {
     static constexpr double never = std::numeric_limits<double>::infinity();
 
     double frequency_hz = 0;
