@@ -10,7 +10,7 @@
 namespace triaxcal {
 
 /// Where something came from in a source file (1-based line and column; 0 = unknown).
-struct source_location {
+struct TRIAXCAL_API source_location {
     std::string file;
     int line = 0;
     int column = 0;
@@ -18,7 +18,7 @@ struct source_location {
 };
 
 /// One problem found in an input file, with the dotted path of the offending key.
-struct diagnostic {
+struct TRIAXCAL_API diagnostic {
     source_location where;
     std::string path;     ///< e.g. "mountings[2].alpha_deg"
     std::string message;
