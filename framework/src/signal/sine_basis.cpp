@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -25,23 +26,21 @@ sine_basis::sine_basis(std::span<const double> t, double omega)
     dt_ = n_ > 1 ? (t.back() - t.front()) / static_cast<double>(n_ - 1) : 0.0;
     tc_ = 0.5 * (t.front() + t.back());
     grid_tolerance_ = grid_phase_tolerance_rad / omega_;
-    init_recurrence();
+    init_rotations();
 }
 
 sine_basis::sine_basis(double t0, double dt, std::size_t n, double omega, double centre)
     : n_(n), omega_(omega), t0_(t0), dt_(dt), tc_(centre) {
-    init_recurrence();
+    init_rotations();
 }
 
-void sine_basis::init_recurrence() {
-    for (std::size_t j = 0; j < lanes; ++j) {
+void sine_basis::init_rotations() {
+    for (std::size_t j = 0; j < block_size; ++j) {
         const double a = omega_ * static_cast<double>(j) * dt_;
-        lane_c_[j] = std::cos(a);
-        lane_s_[j] = std::sin(a);
+        rotation_c_[j] = std::cos(a);
+        rotation_s_[j] = std::sin(a);
+        grid_offset_[j] = static_cast<double>(j) * dt_;
     }
-    const double a = omega_ * static_cast<double>(lanes) * dt_;
-    step_c_ = std::cos(a);
-    step_s_ = std::sin(a);
 }
 
 bool sine_basis::on_grid(std::size_t k0, std::size_t len) const {
@@ -49,18 +48,24 @@ bool sine_basis::on_grid(std::size_t k0, std::size_t len) const {
     const double first = t_[k0];
     const double scale = std::max(std::abs(first), std::abs(t_[k0 + len - 1]));
     const double tol = std::max(grid_tolerance_, representation_ulps * eps * scale);
-    bool off = false;
+    // Plain double arithmetic and a flag as wide as a double lane: the loop vectorises.
+    const double* tb = t_.data() + k0;
+    std::int64_t off = 0;
     for (std::size_t j = 0; j < len; ++j) {
-        const double d = t_[k0 + j] - (first + static_cast<double>(j) * dt_);
+        const double d = tb[j] - (first + grid_offset_[j]);
         off |= !(std::abs(d) <= tol);  // written so that a NaN counts as off the grid
     }
-    return !off;
+    return off == 0;
 }
 
 void sine_basis::block(std::size_t k0, std::size_t len, double* c, double* s, double* tau) const {
     const bool measured = !t_.empty();
     if (tau != nullptr) {
-        for (std::size_t j = 0; j < len; ++j) tau[j] = time(k0 + j) - tc_;
+        if (measured) {
+            for (std::size_t j = 0; j < len; ++j) tau[j] = t_[k0 + j] - tc_;
+        } else {
+            for (std::size_t j = 0; j < len; ++j) tau[j] = time(k0 + j) - tc_;
+        }
     }
     if (measured && !on_grid(k0, len)) {
         for (std::size_t j = 0; j < len; ++j) {
@@ -70,28 +75,12 @@ void sine_basis::block(std::size_t k0, std::size_t len, double* c, double* s, do
         }
         return;
     }
-    // Seed every lane from one direct evaluation at the block start, then rotate each lane by
-    // e^{jω·lanes·dt}; the lanes are independent, so the loop vectorises.
+    // One direct evaluation at the block start, rotated by the table.
     const double a0 = omega_ * (time(k0) - tc_);
     const double c0 = std::cos(a0), s0 = std::sin(a0);
-    std::array<double, lanes> zc{}, zs{};
-    for (std::size_t j = 0; j < lanes; ++j) {
-        zc[j] = c0 * lane_c_[j] - s0 * lane_s_[j];
-        zs[j] = c0 * lane_s_[j] + s0 * lane_c_[j];
-    }
-    std::size_t k = 0;
-    for (; k + lanes <= len; k += lanes) {
-        for (std::size_t j = 0; j < lanes; ++j) {
-            c[k + j] = zc[j];
-            s[k + j] = zs[j];
-            const double nc = zc[j] * step_c_ - zs[j] * step_s_;
-            zs[j] = zc[j] * step_s_ + zs[j] * step_c_;
-            zc[j] = nc;
-        }
-    }
-    for (std::size_t j = 0; k + j < len; ++j) {
-        c[k + j] = zc[j];
-        s[k + j] = zs[j];
+    for (std::size_t j = 0; j < len; ++j) {
+        c[j] = c0 * rotation_c_[j] - s0 * rotation_s_[j];
+        s[j] = c0 * rotation_s_[j] + s0 * rotation_c_[j];
     }
 }
 

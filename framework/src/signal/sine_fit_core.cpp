@@ -84,7 +84,7 @@ bool channel_sums::finite() const { return std::isfinite(y + yc + ys); }
 
 void check_conditioning(const basis_sums& bs, std::size_t n, const char* what) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(normal_matrix(bs, n),
-                                                             Eigen::EigenvaluesOnly);
+                                                            Eigen::EigenvaluesOnly);
     const Eigen::Vector3d ev = es.eigenvalues();  // ascending
     if (!(ev(0) > min_relative_eigenvalue * ev(2))) {
         std::ostringstream o;
@@ -109,7 +109,7 @@ std::string channel_name(std::size_t index, std::size_t count) {
 
 std::vector<sine_fit> fit_channels(const sine_basis& basis, std::span<const double> t,
                                    std::span<const std::span<const double>> channels,
-                                   const char* what) {
+                                   const char* what, std::span<const std::string> names) {
     const std::size_t n = basis.size(), m = channels.size();
     alignas(64) double cb[block_size];
     alignas(64) double sb[block_size];
@@ -124,7 +124,9 @@ std::vector<sine_fit> fit_channels(const sine_basis& basis, std::span<const doub
     }
     if (!bs.finite()) throw_non_finite(what, t, {}, "");
     for (std::size_t i = 0; i < m; ++i)
-        if (!cs[i].finite()) throw_non_finite(what, t, channels[i], channel_name(i, m));
+        if (!cs[i].finite())
+            throw_non_finite(what, t, channels[i],
+                             i < names.size() ? names[i] : channel_name(i, m));
     check_conditioning(bs, n, what);
 
     std::vector<centred_sine> coef(m);

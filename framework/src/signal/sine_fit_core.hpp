@@ -38,10 +38,10 @@ void check_conditioning(const basis_sums& bs, std::size_t n, const char* what);
 centred_sine solve_three(const basis_sums& bs, std::size_t n, const channel_sums& ch);
 
 /// Fits every channel on one shared basis: one pass for the sums, one for the residuals.
-/// `t` is only used to name a non-finite sample in an error message.
+/// `t` and `names` (one per channel, or empty for "channel i") only serve error messages.
 std::vector<sine_fit> fit_channels(const sine_basis& basis, std::span<const double> t,
                                    std::span<const std::span<const double>> channels,
-                                   const char* what);
+                                   const char* what, std::span<const std::string> names = {});
 
 /// Name of channel i in an error message ("y" for a single channel).
 std::string channel_name(std::size_t index, std::size_t count);

@@ -87,15 +87,20 @@ sine_fit windowed_dft(std::span<const double> t, std::span<const double> y, doub
         phase.block(k0, len, c, s, nullptr);
         if (window != dft_window::rectangular) window_phase.block(k0, len, cx, sx, nullptr);
         window_block(window, cx, len, w);
-        double bw = 0, bwy = 0, bwyc = 0, bwys = 0;
+        // Four partial sums per quantity: independent add chains (and a vectorisable loop).
+        double bw[4]{}, bwy[4]{}, bwyc[4]{}, bwys[4]{};
         for (std::size_t k = 0; k < len; ++k) {
+            const std::size_t j = k % 4;
             const double wy = w[k] * y[k0 + k];
-            bw += w[k];
-            bwy += wy;
-            bwyc += wy * c[k];
-            bwys += wy * s[k];
+            bw[j] += w[k];
+            bwy[j] += wy;
+            bwyc[j] += wy * c[k];
+            bwys[j] += wy * s[k];
         }
-        sw += bw, swy += bwy, swyc += bwyc, swys += bwys;
+        sw += (bw[0] + bw[1]) + (bw[2] + bw[3]);
+        swy += (bwy[0] + bwy[1]) + (bwy[2] + bwy[3]);
+        swyc += (bwyc[0] + bwyc[1]) + (bwyc[2] + bwyc[3]);
+        swys += (bwys[0] + bwys[1]) + (bwys[2] + bwys[3]);
     }
     if (!std::isfinite(swy + swyc + swys)) throw_non_finite(what, t, y);
 
@@ -107,12 +112,12 @@ sine_fit windowed_dft(std::span<const double> t, std::span<const double> y, doub
     for (std::size_t k0 = 0; k0 < n; k0 += block_size) {
         const std::size_t len = std::min(block_size, n - k0);
         phase.block(k0, len, c, s, nullptr);
-        double acc = 0;
+        double acc[4]{};
         for (std::size_t k = 0; k < len; ++k) {
             const double r = y[k0 + k] - offset - b.real() * c[k] + b.imag() * s[k];
-            acc += r * r;
+            acc[k % 4] += r * r;
         }
-        rss += acc;
+        rss += (acc[0] + acc[1]) + (acc[2] + acc[3]);
     }
 
     sine_fit fit;
