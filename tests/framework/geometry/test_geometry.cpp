@@ -72,7 +72,7 @@ TEST(axis_mounting, presets_including_negative_axes) {
 
 TEST(axis_mounting, refuses_parallel_or_unknown_axes) {
     EXPECT_THROW(axis_mounting("x", "x"), error);
-    EXPECT_THROW(axis_mounting("z"), error);       // z along the motion and z up
+    EXPECT_THROW(axis_mounting("z"), error);        // z along the motion and z up
     EXPECT_THROW(axis_mounting("-z", "z"), error);  // antiparallel is parallel too
     EXPECT_THROW(axis_mounting("w"), error);
     EXPECT_THROW(axis_vector(""), error);
@@ -131,7 +131,8 @@ TEST(motion_set, coplanar_and_small_sets_are_rank_deficient) {
     EXPECT_EQ(motion_condition_number(plane), std::numeric_limits<double>::infinity());
     EXPECT_EQ(motion_rank({axis_mounting("x"), axis_mounting("-x")}), 1);
     EXPECT_EQ(motion_rank({}), 0);
-    EXPECT_EQ(motion_condition_number({axis_mounting("x")}), std::numeric_limits<double>::infinity());
+    EXPECT_EQ(motion_condition_number({axis_mounting("x")}),
+              std::numeric_limits<double>::infinity());
 }
 
 TEST(motion_set, condition_is_infinite_exactly_when_the_rank_is_below_3) {

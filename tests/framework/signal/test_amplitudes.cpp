@@ -15,7 +15,7 @@ using namespace std::complex_literals;
 constexpr double f_nominal = 3.0;
 /// Reference velocity phasor (m/s) and the true acceleration a = jω·v it implies.
 const complex velocity = 0.05 * std::exp(0.3i);
-const complex acceleration = complex(0, two_pi * f_nominal) * velocity;
+const complex acceleration = complex(0, two_pi* f_nominal) * velocity;
 /// DUT output phasors: a signed real response to the acceleration, as an inclined clamp gives
 /// (−0.5792, −0.5792, +0.5736) scaled by a sensitivity, plus a small phase lag per axis.
 const std::array<double, 3> response = {-0.5792 * 1.02, -0.5792 * 0.98, 0.5736 * 1.01};
@@ -42,7 +42,8 @@ record base_record() {
 
 record synchronized_record() {
     record r = base_record();
-    for (int i = 0; i < 3; ++i) r.dut[i] = test::sinusoid(r.t, dut_phasor(i), f_nominal, offsets[i]);
+    for (int i = 0; i < 3; ++i)
+        r.dut[i] = test::sinusoid(r.t, dut_phasor(i), f_nominal, offsets[i]);
     return r;
 }
 
@@ -65,7 +66,8 @@ record unsynchronized_record() {
         r.dut_t[k] = clock_start_reading + since_start;
         true_t[k] = clock_start_true + since_start / (1 + clock_error);
     }
-    for (int i = 0; i < 3; ++i) r.dut[i] = test::sinusoid(true_t, dut_phasor(i), f_nominal, offsets[i]);
+    for (int i = 0; i < 3; ++i)
+        r.dut[i] = test::sinusoid(true_t, dut_phasor(i), f_nominal, offsets[i]);
     return r;
 }
 
@@ -102,7 +104,8 @@ TEST(estimate_amplitudes, dft_estimators_on_a_coherent_record_are_exact) {
     record r = synchronized_record();
     r.t = test::uniform_time(10000, 1000.0);  // 10 s: exactly 30 periods
     r.ref = test::sinusoid(r.t, velocity, f_nominal);
-    for (int i = 0; i < 3; ++i) r.dut[i] = test::sinusoid(r.t, dut_phasor(i), f_nominal, offsets[i]);
+    for (int i = 0; i < 3; ++i)
+        r.dut[i] = test::sinusoid(r.t, dut_phasor(i), f_nominal, offsets[i]);
     for (auto est : {amplitude_estimator::dft_hann, amplitude_estimator::dft_flattop,
                      amplitude_estimator::dft_rectangular}) {
         const record_amplitudes a = estimate_amplitudes(r, velocity_header(), est);
@@ -143,13 +146,15 @@ TEST(estimate_amplitudes, unsynchronized_dut_on_its_own_clock) {
 }
 
 TEST(estimate_amplitudes, unsynchronized_with_a_flattop_dft) {
-    // The DUT frequency still comes from the 4-parameter fit; the flat-top then reads within
-    // its 0.11 % scalloping (here it analyses at the right frequency: only leakage remains).
+    // The DUT frequency still comes from the 4-parameter fit, so the flat-top analyses at the
+    // right frequency and only leakage remains: mostly the 9.81 offset on z (17 times the z
+    // amplitude) seen 30.9 bins away, where the flat-top passes ~6e-6 of it: 1e-4 on z.
     const record r = unsynchronized_record();
-    const record_amplitudes a = estimate_amplitudes(r, velocity_header(), amplitude_estimator::dft_flattop);
+    const record_amplitudes a =
+        estimate_amplitudes(r, velocity_header(), amplitude_estimator::dft_flattop);
     EXPECT_NEAR(a.dut_frequency_hz, f_nominal / (1 + clock_error), 1e-10 * f_nominal);
     for (int i = 0; i < 3; ++i)
-        EXPECT_NEAR(std::abs(a.dut[i]), std::abs(dut_phasor(i)), 2e-3 * std::abs(dut_phasor(i)));
+        EXPECT_NEAR(std::abs(a.dut[i]), std::abs(dut_phasor(i)), 3e-4 * std::abs(dut_phasor(i)));
 }
 
 TEST(align_unsynchronized, removes_any_common_phase_and_keeps_signs) {
@@ -191,7 +196,7 @@ TEST(estimate_amplitudes, errors_name_the_record) {
         estimate_amplitudes(r, h);
         ADD_FAILURE() << "NaN accepted";
     } catch (const analysis_error& e) {
-        EXPECT_NE(std::string(e.what()).find("channel 1 sample 5"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("DUT y sample 5"), std::string::npos) << e.what();
     }
 }
 

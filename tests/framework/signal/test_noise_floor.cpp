@@ -54,9 +54,8 @@ constexpr double sigma = 0.001;
 constexpr std::size_t n = 5000;
 
 TEST(noise_floor, sine_fit_amplitude_uncertainty_is_sigma_sqrt_2_over_n) {
-    const trial_statistics s = run_trials(trials, sigma, n, [](auto& t, auto& y, double f) {
-        return fit_sine_3(t, y, f).amplitude;
-    });
+    const trial_statistics s = run_trials(
+        trials, sigma, n, [](auto& t, auto& y, double f) { return fit_sine_3(t, y, f).amplitude; });
     const double u = sigma * std::sqrt(2.0 / n);
     EXPECT_NEAR(u, 2.0e-5, 0.001e-5);  // the NOTES.md figure
     // A sample standard deviation over 400 trials has relative standard error 1/√(2·399)

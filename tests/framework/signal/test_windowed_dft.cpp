@@ -20,15 +20,19 @@ constexpr dft_window all_windows[] = {dft_window::rectangular, dft_window::hann,
 /// Cosine-sum coefficients w = Σ b_m·cos(2πmk/N), written out independently of the library.
 std::vector<double> coefficients(dft_window w) {
     switch (w) {
-        case dft_window::rectangular: return {1.0};
-        case dft_window::hann: return {0.5, -0.5};
+        case dft_window::rectangular:
+            return {1.0};
+        case dft_window::hann:
+            return {0.5, -0.5};
         case dft_window::flattop:
             return {0.21557895, -0.41663158, 0.277263158, -0.083578947, 0.006947368};
     }
     return {};
 }
 
-double sinc(double x) { return x == 0 ? 1.0 : std::sin(std::numbers::pi * x) / (std::numbers::pi * x); }
+double sinc(double x) {
+    return x == 0 ? 1.0 : std::sin(std::numbers::pi * x) / (std::numbers::pi * x);
+}
 
 /// Long-record window response δ bins from the analysed frequency, relative to δ = 0 (centred
 /// window: the m-th term flips sign with (−1)^m). Differs from the N-sample sum by ~(πδ/N)².
@@ -37,7 +41,8 @@ double response(dft_window w, double delta) {
     double sum = b[0] * sinc(delta);
     for (std::size_t m = 1; m < b.size(); ++m) {
         const double bm = (m % 2 ? -1.0 : 1.0) * b[m];
-        sum += 0.5 * bm * (sinc(delta - static_cast<double>(m)) + sinc(delta + static_cast<double>(m)));
+        sum += 0.5 * bm *
+               (sinc(delta - static_cast<double>(m)) + sinc(delta + static_cast<double>(m)));
     }
     return sum / b[0];
 }
