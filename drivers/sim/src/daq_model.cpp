@@ -10,15 +10,15 @@ double daq_settings::step_v() const { return 2 * range_v / std::ldexp(1.0, bits)
 
 void check(const daq_settings& s, const std::string& name) {
     if (!(s.sample_rate_hz > 0) || !std::isfinite(s.sample_rate_hz))
-        throw instrument_error(name, "sample_rate_hz must be positive, got " +
-                                         std::to_string(s.sample_rate_hz));
+        throw instrument_error(
+            name, "sample_rate_hz must be positive, got " + std::to_string(s.sample_rate_hz));
     if (s.bits < 2 || s.bits > 32)
         throw instrument_error(name, "bits must be in [2, 32], got " + std::to_string(s.bits));
     if (!(s.range_v > 0) || !std::isfinite(s.range_v))
         throw instrument_error(name, "range_v must be positive, got " + std::to_string(s.range_v));
     if (!(s.scale_v_per_mps > 0) || !std::isfinite(s.scale_v_per_mps))
-        throw instrument_error(name, "scale_v_per_mps must be positive, got " +
-                                         std::to_string(s.scale_v_per_mps));
+        throw instrument_error(
+            name, "scale_v_per_mps must be positive, got " + std::to_string(s.scale_v_per_mps));
 }
 
 std::size_t sample_count(double duration_s, double rate_hz) {

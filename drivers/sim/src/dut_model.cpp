@@ -31,24 +31,28 @@ dut_model::dut_model(const dut_description& d, std::uint64_t stream_seed, std::s
     : description_(d), noise_(stream_seed), name_(std::move(name)) {
     const std::string who = "DUT \"" + d.id + "\"";
     if (!d.simulation)
-        throw instrument_error(name_, who + " has no simulation section: it is not a simulated "
-                                            "DUT, and the simulated bench cannot produce its output");
+        throw instrument_error(name_, who +
+                                          " has no simulation section: it is not a simulated "
+                                          "DUT, and the simulated bench cannot produce its output");
     truth_ = *d.simulation;
     const dut_truth& t = truth_;
     if (!(t.noise_rms >= 0) || !(t.quantization_step >= 0) || !(t.highpass_hz >= 0) ||
         !(t.lowpass_hz >= 0))
-        throw instrument_error(name_, who + ": noise_rms, quantization_step, highpass_hz and "
-                                            "lowpass_hz must be >= 0");
+        throw instrument_error(name_, who +
+                                          ": noise_rms, quantization_step, highpass_hz and "
+                                          "lowpass_hz must be >= 0");
     if (d.dc_response && t.highpass_hz > 0)
         throw instrument_error(name_, who + " has dc_response: true but a high-pass corner of " +
                                           std::to_string(t.highpass_hz) + " Hz");
     if (!d.dc_response && t.highpass_hz <= 0)
-        throw instrument_error(name_, who + " has dc_response: false but no high-pass corner "
-                                            "(simulation.highpass_hz)");
+        throw instrument_error(name_, who +
+                                          " has dc_response: false but no high-pass corner "
+                                          "(simulation.highpass_hz)");
     if (d.output == output_kind::analog) {
         if (!t.synchronized)
-            throw instrument_error(name_, who + ": an analog output is digitised by the DAQ and "
-                                                "cannot run on its own clock");
+            throw instrument_error(name_, who +
+                                              ": an analog output is digitised by the DAQ and "
+                                              "cannot run on its own clock");
         try {
             volts_per_unit_ = volts_per_unit(d.unit);
         } catch (const error& e) {
@@ -113,8 +117,8 @@ dut_acquisition dut_model::acquire(const world& w, double t0, double duration_s)
     const bool dc_coupled = truth_.highpass_hz <= 0;
     vec3 dc{0, 0, 0};
     if (dc_coupled) {
-        const vec3 gravity = mul(s, {standard_gravity * u[0], standard_gravity * u[1],
-                                     standard_gravity * u[2]});
+        const vec3 gravity =
+            mul(s, {standard_gravity * u[0], standard_gravity * u[1], standard_gravity * u[2]});
         for (int i = 0; i < 3; ++i) dc[i] = gravity[i] + truth_.offset[i];
     }
     const double noise = truth_.noise_rms, step = truth_.quantization_step;

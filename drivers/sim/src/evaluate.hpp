@@ -65,9 +65,9 @@ void evaluate(const std::vector<table_run>& runs, const double* t, std::size_t c
     for (std::size_t k = 0; k < count; ++k) {
         const double tk = t[k];
         if (r == none || tk < runs[r].t_on || tk >= runs[r].end()) {
-            const auto it = std::upper_bound(
-                runs.begin(), runs.end(), tk,
-                [](double v, const table_run& run) { return v < run.t_on; });
+            const auto it =
+                std::upper_bound(runs.begin(), runs.end(), tk,
+                                 [](double v, const table_run& run) { return v < run.t_on; });
             const std::size_t idx =
                 it == runs.begin() ? none : static_cast<std::size_t>(it - runs.begin()) - 1;
             if (idx == none || tk >= runs[idx].end()) {

@@ -24,9 +24,7 @@ std::uint64_t stream_seed(std::uint64_t run_seed, std::string_view role) {
     return splitmix64(mixed);
 }
 
-double random_stream::uniform() {
-    return static_cast<double>(engine_() >> 11) * 0x1.0p-53;
-}
+double random_stream::uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
 
 double random_stream::gaussian() {
     if (has_spare_) {

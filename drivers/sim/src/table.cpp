@@ -40,8 +40,7 @@ envelope table_run::envelope_at(double t) const {
     return {0.5 * (1 - c), 0.5 * w * s, 0.5 * w * w * c};
 }
 
-void table::configure(const table_settings& settings, std::uint64_t stream_seed,
-                      std::string name) {
+void table::configure(const table_settings& settings, std::uint64_t stream_seed, std::string name) {
     settings_ = settings;
     phases_ = random_stream(stream_seed);
     name_ = std::move(name);
@@ -52,18 +51,19 @@ void table::check_interlock(const excitation& e) const {
     const double f = e.frequency_hz, a = e.acceleration_mps2;
     const std::string point = " (at " + num(f) + " Hz, " + num(a) + " m/s^2)";
     if (!std::isfinite(f) || f <= 0)
-        throw instrument_error(name_, "interlock: frequency must be positive, got " + num(f) + " Hz");
+        throw instrument_error(name_,
+                               "interlock: frequency must be positive, got " + num(f) + " Hz");
     if (!std::isfinite(a) || a < 0)
-        throw instrument_error(name_, "interlock: peak acceleration must be >= 0, got " + num(a) +
-                                          " m/s^2");
+        throw instrument_error(
+            name_, "interlock: peak acceleration must be >= 0, got " + num(a) + " m/s^2");
     if (!std::isfinite(e.ramp_s) || e.ramp_s < 0)
         throw instrument_error(name_, "ramp time must be >= 0, got " + num(e.ramp_s) + " s");
     if (f < l.min_frequency_hz * (1 - limit_slack) || f > l.max_frequency_hz * (1 + limit_slack))
         throw instrument_error(name_, "interlock: frequency " + num(f) +
                                           " Hz is outside limit.min_frequency_hz.."
                                           "limit.max_frequency_hz = [" +
-                                          num(l.min_frequency_hz) + ", " +
-                                          num(l.max_frequency_hz) + "] Hz");
+                                          num(l.min_frequency_hz) + ", " + num(l.max_frequency_hz) +
+                                          "] Hz");
     const double w = 2 * pi * f;
     const double displacement = a / (w * w), velocity = a / w;
     if (displacement > 0.5 * l.stroke_m * (1 + limit_slack))
@@ -71,9 +71,9 @@ void table::check_interlock(const excitation& e) const {
                                           " m exceeds half the stroke, limit.stroke_m/2 = " +
                                           num(0.5 * l.stroke_m) + " m" + point);
     if (velocity > l.velocity_mps * (1 + limit_slack))
-        throw instrument_error(name_, "interlock: peak velocity " + num(velocity) +
-                                          " m/s exceeds limit.velocity_mps = " +
-                                          num(l.velocity_mps) + " m/s" + point);
+        throw instrument_error(
+            name_, "interlock: peak velocity " + num(velocity) +
+                       " m/s exceeds limit.velocity_mps = " + num(l.velocity_mps) + " m/s" + point);
     if (a > l.acceleration_mps2 * (1 + limit_slack))
         throw instrument_error(name_, "interlock: peak acceleration " + num(a) +
                                           " m/s^2 exceeds limit.acceleration_mps2 = " +

@@ -43,8 +43,8 @@ void world::attach_exciter(const table_settings& s, std::uint64_t stream_seed,
                            const std::string& name) {
     const std::lock_guard lock(mutex_);
     if (exciter_)
-        throw instrument_error(name, "bench \"" + bench_id_ + "\" already has a simulated exciter (" +
-                                         *exciter_ + ")");
+        throw instrument_error(name, "bench \"" + bench_id_ +
+                                         "\" already has a simulated exciter (" + *exciter_ + ")");
     table_.configure(s, stream_seed, name);
     exciter_ = name;
 }
@@ -104,11 +104,11 @@ std::optional<mounting> world::nominal_mounting() const {
 
 void world::attach_vibrometer(const vibrometer_settings& s, std::uint64_t stream_seed,
                               const std::string& name) {
-    if (!(s.noise_rms_mps >= 0))
-        throw instrument_error(name, "noise_rms_mps must be >= 0");
+    if (!(s.noise_rms_mps >= 0)) throw instrument_error(name, "noise_rms_mps must be >= 0");
     const std::lock_guard lock(mutex_);
     if (vibrometer_)
-        throw instrument_error(name, "bench \"" + bench_id_ + "\" already has a simulated vibrometer");
+        throw instrument_error(name,
+                               "bench \"" + bench_id_ + "\" already has a simulated vibrometer");
     vibrometer_ = vibrometer{s, random_stream(stream_seed)};
 }
 
@@ -120,7 +120,8 @@ void world::detach_vibrometer() noexcept {
 void world::attach_daq(const daq_settings& s, const std::string& name) {
     check(s, name);
     const std::lock_guard lock(mutex_);
-    if (daq_) throw instrument_error(name, "bench \"" + bench_id_ + "\" already has a simulated DAQ");
+    if (daq_)
+        throw instrument_error(name, "bench \"" + bench_id_ + "\" already has a simulated DAQ");
     daq_ = s;
 }
 

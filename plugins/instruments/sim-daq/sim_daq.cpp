@@ -64,8 +64,8 @@ daq_block sim_daq::fetch() {
     if (r.clipped > 0)
         host_->log_warning(role_ + ": " + std::to_string(r.clipped) + " of " +
                            std::to_string(r.block.t.size()) +
-                           " reference samples clipped at the +-" + std::to_string(settings_.range_v) +
-                           " V range");
+                           " reference samples clipped at the +-" +
+                           std::to_string(settings_.range_v) + " V range");
     return std::move(r.block);
 }
 

@@ -1,5 +1,6 @@
 // The load boundary of sim-exciter: its ABI descriptor and factory.
-#include "sim_exciter.hpp"
 #include "triaxcal/plugin.hpp"
+
+#include "sim_exciter.hpp"
 
 TRIAXCAL_INSTRUMENT_PLUGIN("sim-exciter", "1.0.0", triaxcal::instruments::sim_exciter)

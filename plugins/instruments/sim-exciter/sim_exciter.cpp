@@ -45,7 +45,8 @@ void sim_exciter::close() noexcept {
         const double now = host_->now();
         if (!world_->at_rest(now)) {
             world_->emergency_stop(now);
-            host_->log_warning(role_ + ": closed while the table was moving: drive removed at once");
+            host_->log_warning(role_ +
+                               ": closed while the table was moving: drive removed at once");
         }
     } catch (...) {
         // close() must not throw; the world is left stopped or untouched.

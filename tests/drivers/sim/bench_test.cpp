@@ -23,7 +23,8 @@ TEST(sim_bench, exciter_waits_for_its_ramps) {
     EXPECT_EQ(b.host.now(), 0.0);
     b.exciter.start({1, 1, 2.0});
     EXPECT_EQ(b.host.now(), 2.0);  // returns at full amplitude
-    EXPECT_NEAR(b.exciter.world()->table_motion(5.0).acceleration[0], 1.0, 0.01);  // ±1 % harmonics, transverse
+    EXPECT_NEAR(b.exciter.world()->table_motion(5.0).acceleration[0], 1.0,
+                0.01);  // ±1 % harmonics, transverse
     b.exciter.start({2, 1, 2.0});
     EXPECT_EQ(b.host.now(), 6.0);  // ramp down from the running point, then up
     b.exciter.ramp_down();
@@ -193,9 +194,9 @@ TEST(sim_bench, operator_prompt_shows_the_instruction_label_and_vectors) {
     p.mount(clamp_mounting(35, 45), "Clamp position 1 of 4");
     ASSERT_EQ(host.prompts.size(), 1u);
     const std::string& text = host.prompts[0];
-    for (const std::string& part : std::vector<std::string>
-         {"Clamp position 1 of 4", clamp_mounting(35, 45).label, "[-0.5792, -0.5792, 0.5736]",
-          "[0.4056, 0.4056, 0.8192]"})
+    for (const std::string& part :
+         std::vector<std::string>{"Clamp position 1 of 4", clamp_mounting(35, 45).label,
+                                  "[-0.5792, -0.5792, 0.5736]", "[0.4056, 0.4056, 0.8192]"})
         EXPECT_NE(text.find(part), std::string::npos) << part << " in\n" << text;
     p.close();
 }
@@ -240,9 +241,9 @@ TEST(sim_bench, method3_run_simulates_quickly_and_keeps_bench_time) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall).count();
     std::cout << "[ timing ] Method-3 sized run: " << samples << " samples (4 channels), "
               << b.host.now() << " s of bench time simulated in " << seconds * 1e3 << " ms\n";
-    EXPECT_EQ(samples, expected_samples);                  // 4 × 86 667
-    EXPECT_NEAR(b.host.now(), expected_time, 1e-9);        // bench time accounted exactly
-    EXPECT_TRUE(b.host.warnings.empty());                  // nothing clipped
+    EXPECT_EQ(samples, expected_samples);            // 4 × 86 667
+    EXPECT_NEAR(b.host.now(), expected_time, 1e-9);  // bench time accounted exactly
+    EXPECT_TRUE(b.host.warnings.empty());            // nothing clipped
 }
 
 }  // namespace

@@ -1,4 +1,6 @@
 // The simulated DUT: specific force through S and H, gravity, offset, clocks, noise, refusals.
+#include "triaxcal/sim/dut_model.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 #include "dut_duts.hpp"
 #include "test_signals.hpp"
 #include "triaxcal/error.hpp"
-#include "triaxcal/sim/dut_model.hpp"
 
 namespace triaxcal::sim {
 namespace {
@@ -155,7 +156,7 @@ TEST(dut_model, own_clock_runs_fast_and_the_frequency_on_its_time_base_is_off_by
     const double rate = 1 + 45e-6, c0 = rate * t0 + 0.0123;
     for (std::size_t k = 0; k < acq.block.t.size(); ++k) {
         EXPECT_EQ(acq.block.t[k], c0 + static_cast<double>(k) / 400);  // its clock's readings
-        const double t = (acq.block.t[k] - 0.0123) / rate;              // bench time of sample k
+        const double t = (acq.block.t[k] - 0.0123) / rate;             // bench time of sample k
         const vec3 v = expected_output(truth, m, {a * std::cos(w0 * t), 0, 0});
         for (int i = 0; i < 3; ++i) EXPECT_NEAR(acq.block.xyz[i][k], v[i], 1e-12) << k;
     }
@@ -178,7 +179,9 @@ TEST(dut_model, own_clock_runs_fast_and_the_frequency_on_its_time_base_is_off_by
 TEST(dut_model, noise_and_quantization_at_the_stated_levels_reproducible_with_the_seed) {
     bench b("dut-noise");
     const dut_description d = testing::mems_sim();
-    auto run = [&](std::uint64_t seed) { return dut_model(d, seed, "dut").acquire(b.w, 1.0, 20.0); };
+    auto run = [&](std::uint64_t seed) {
+        return dut_model(d, seed, "dut").acquire(b.w, 1.0, 20.0);
+    };
     const dut_acquisition acq = run(stream_seed(3, "dut"));
     const double q = 0.0012, sigma = std::sqrt(0.02 * 0.02 + q * q / 12);
     for (int i = 0; i < 3; ++i) {

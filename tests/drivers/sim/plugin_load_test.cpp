@@ -19,14 +19,18 @@ namespace {
 const std::string source_dir = TRIAXCAL_SOURCE_DIR;
 
 registry::plugin_registry& plugins() {
-    static registry::plugin_registry r({std::string(TRIAXCAL_BINARY_DIR) + "/lib/triaxcal/plugins"});
+    static registry::plugin_registry r(
+        {std::string(TRIAXCAL_BINARY_DIR) + "/lib/triaxcal/plugins"});
     return r;
 }
 
 TEST(sim_plugins, manifests_declare_their_roles_and_the_reserved_limits) {
     const std::vector<std::pair<std::string, std::string>> expected{
-        {"sim-exciter", "exciter"},       {"sim-vibrometer", "reference"}, {"sim-daq", "daq"},
-        {"sim-dut", "dut"},               {"sim-positioner", "positioner"},
+        {"sim-exciter", "exciter"},
+        {"sim-vibrometer", "reference"},
+        {"sim-daq", "daq"},
+        {"sim-dut", "dut"},
+        {"sim-positioner", "positioner"},
         {"operator-prompt", "positioner"}};
     for (const auto& [id, role] : expected) {
         const registry::manifest* m = plugins().find(id, "instrument");
@@ -34,8 +38,9 @@ TEST(sim_plugins, manifests_declare_their_roles_and_the_reserved_limits) {
         EXPECT_EQ(m->roles, std::vector<std::string>{role}) << id;
     }
     const registry::manifest* ex = plugins().find("sim-exciter", "instrument");
-    for (const std::string name : {"limit.stroke_m", "limit.velocity_mps", "limit.acceleration_mps2",
-                                   "limit.min_frequency_hz", "limit.max_frequency_hz"}) {
+    for (const std::string name :
+         {"limit.stroke_m", "limit.velocity_mps", "limit.acceleration_mps2",
+          "limit.min_frequency_hz", "limit.max_frequency_hz"}) {
         const auto it = std::find_if(ex->parameters.begin(), ex->parameters.end(),
                                      [&](const auto& p) { return p.name == name; });
         ASSERT_NE(it, ex->parameters.end()) << name;
@@ -69,9 +74,9 @@ TEST(sim_plugins, example_bench_runs_on_the_loaded_plugins_sharing_one_world) {
 
     const std::shared_ptr<world> w = world::find(bench.id);  // made by the plugins, seen here
     ASSERT_NE(w, nullptr);
-    EXPECT_EQ(w->exciter_settings().limits.stroke_m, 0.30);     // bench.yaml limits arrived
+    EXPECT_EQ(w->exciter_settings().limits.stroke_m, 0.30);  // bench.yaml limits arrived
     EXPECT_EQ(w->exciter_settings().distortion_percent, 0.5);
-    EXPECT_EQ(w->daq()->scale_v_per_mps, 1.0);                  // manifest default filled in
+    EXPECT_EQ(w->daq()->scale_v_per_mps, 1.0);  // manifest default filled in
     pos->mount(clamp_mounting(35, 45), "clamp position 1");
     EXPECT_NEAR(dot(w->actual_mounting().motion, clamp_mounting(35, 45).motion), 1.0, 1e-6);
     EXPECT_THROW(exc->start({0.2, 1.0, bench.ramp_s}), instrument_error);  // stroke interlock

@@ -56,7 +56,8 @@ struct sim_instruments {
           reference(context("reference", bench_id, s.reference, seed, &dut_description_, &host)),
           daq(context("daq", bench_id, s.daq, seed, &dut_description_, &host)),
           dut(context("dut", bench_id, {}, seed, &dut_description_, &host)),
-          positioner(context("positioner", bench_id, s.positioner, seed, &dut_description_, &host)) {
+          positioner(
+              context("positioner", bench_id, s.positioner, seed, &dut_description_, &host)) {
         exciter.open();
         reference.open();
         daq.open();

@@ -59,8 +59,10 @@ TEST(table, ramp_starts_from_rest_and_velocity_is_the_derivative_of_displacement
         const kinematics k = w.table_motion(t);
         const kinematics lo = w.table_motion(t - h), hi = w.table_motion(t + h);
         for (int axis = 0; axis < 3; ++axis) {
-            EXPECT_NEAR((hi.displacement[axis] - lo.displacement[axis]) / (2 * h), k.velocity[axis], 1e-7);
-            EXPECT_NEAR((hi.velocity[axis] - lo.velocity[axis]) / (2 * h), k.acceleration[axis], 1e-6);
+            EXPECT_NEAR((hi.displacement[axis] - lo.displacement[axis]) / (2 * h), k.velocity[axis],
+                        1e-7);
+            EXPECT_NEAR((hi.velocity[axis] - lo.velocity[axis]) / (2 * h), k.acceleration[axis],
+                        1e-6);
         }
     }
 }

@@ -44,7 +44,8 @@ inline fit3 fit_sine(const std::vector<double>& t, const std::vector<double>& y,
     const double w = 2 * std::numbers::pi * f_hz;
     std::array<std::array<double, 4>, 3> m{};  // normal equations [G | b]
     for (std::size_t k = 0; k < t.size(); ++k) {
-        const std::array<double, 3> b{std::cos(w * (t[k] - t[0])), -std::sin(w * (t[k] - t[0])), 1.0};
+        const std::array<double, 3> b{std::cos(w * (t[k] - t[0])), -std::sin(w * (t[k] - t[0])),
+                                      1.0};
         for (int i = 0; i < 3; ++i) {
             for (int j = 0; j < 3; ++j) m[i][j] += b[i] * b[j];
             m[i][3] += b[i] * y[k];
@@ -61,7 +62,8 @@ inline fit3 fit_sine(const std::vector<double>& t, const std::vector<double>& y,
     f.offset = m[2][3] / m[2][2];
     double s = 0;
     for (std::size_t k = 0; k < t.size(); ++k) {
-        const double e = y[k] - (std::real(f.amplitude * std::polar(1.0, w * (t[k] - t[0]))) + f.offset);
+        const double e =
+            y[k] - (std::real(f.amplitude * std::polar(1.0, w * (t[k] - t[0]))) + f.offset);
         s += e * e;
     }
     f.residual_rms = std::sqrt(s / static_cast<double>(t.size()));

@@ -1,5 +1,7 @@
 // The world: one per bench id, released with its last holder; the reference channel as the DAQ
 // digitises it.
+#include "triaxcal/sim/world.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +9,6 @@
 
 #include "test_signals.hpp"
 #include "triaxcal/error.hpp"
-#include "triaxcal/sim/world.hpp"
 
 namespace triaxcal::sim {
 namespace {
@@ -48,7 +49,7 @@ TEST(world, two_benches_are_independent) {
     EXPECT_TRUE(b->at_rest(5.0));
     EXPECT_EQ(b->table_motion(5.0).acceleration[0], 0.0);
     EXPECT_NEAR(a->table_motion(5.0).acceleration[0], 1.0, 1e-12);  // cos(2π·5) = 1
-    EXPECT_EQ(b->actual_mounting().motion, (vec3{1, 0, 0}));  // default: x along the motion
+    EXPECT_EQ(b->actual_mounting().motion, (vec3{1, 0, 0}));        // default: x along the motion
 }
 
 TEST(world, second_exciter_on_one_bench_is_refused) {
@@ -102,7 +103,8 @@ TEST(world, reference_clips_at_the_daq_range) {
     w.attach_daq(d, "daq");
     const double full = w.start(0.0, {1, 1.5, 1.0});  // peak velocity 0.239 m/s = 0.239 V
     const reference_acquisition r = w.acquire_reference(full, 1.0, "daq");
-    const double top = (std::ldexp(1.0, 15) - 1) * d.step_v(), bottom = -std::ldexp(1.0, 15) * d.step_v();
+    const double top = (std::ldexp(1.0, 15) - 1) * d.step_v(),
+                 bottom = -std::ldexp(1.0, 15) * d.step_v();
     double hi = -1, lo = 1;
     for (double v : r.block.ref) hi = std::max(hi, v), lo = std::min(lo, v);
     EXPECT_EQ(hi, top);

@@ -11,8 +11,8 @@ namespace triaxcal::sim {
 struct TRIAXCAL_API daq_settings {
     double sample_rate_hz = 1000;
     int bits = 24;
-    double range_v = 10;            ///< input range ±range_v
-    double scale_v_per_mps = 1;     ///< vibrometer output on the reference channel, V per m/s
+    double range_v = 10;         ///< input range ±range_v
+    double scale_v_per_mps = 1;  ///< vibrometer output on the reference channel, V per m/s
     /// Quantization step of the analog channels, 2·range_v/2^bits.
     double step_v() const;
 };

@@ -41,14 +41,14 @@ struct TRIAXCAL_API table_run {
     static constexpr double never = std::numeric_limits<double>::infinity();
 
     double frequency_hz = 0;
-    double omega = 0;                        ///< 2π·frequency_hz
+    double omega = 0;                           ///< 2π·frequency_hz
     std::array<cvec3, harmonic_count> accel{};  ///< [n−1]: acceleration phasor of harmonic n, m/s²
-    double t_on = 0;                         ///< ramp-up starts (and the phase origin)
+    double t_on = 0;                            ///< ramp-up starts (and the phase origin)
     double ramp_up_s = 0;
-    double t_down = never;                   ///< ramp-down starts; never while running
+    double t_down = never;  ///< ramp-down starts; never while running
     double ramp_down_s = 0;
-    double level_at_down = 1;                ///< envelope when the ramp-down started
-    double t_cut = never;                    ///< emergency stop: no motion from here on
+    double level_at_down = 1;  ///< envelope when the ramp-down started
+    double t_cut = never;      ///< emergency stop: no motion from here on
 
     /// When the table is back at rest (never while running).
     double end() const;

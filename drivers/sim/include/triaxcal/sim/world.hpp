@@ -34,9 +34,9 @@ struct reference_acquisition {
 
 /// What a DUT acquisition needs from the bench, taken under one lock.
 struct world_snapshot {
-    std::vector<table_run> runs;        ///< runs moving the table in the requested interval
-    mounting actual;                    ///< the DUT's actual mounting
-    std::optional<daq_settings> daq;    ///< the bench's DAQ, if one is attached
+    std::vector<table_run> runs;      ///< runs moving the table in the requested interval
+    mounting actual;                  ///< the DUT's actual mounting
+    std::optional<daq_settings> daq;  ///< the bench's DAQ, if one is attached
 };
 
 class TRIAXCAL_API world {
@@ -55,7 +55,8 @@ public:
 
     // --- the exciter ---------------------------------------------------------------------------
     /// Build the table's hardware. Throws instrument_error if an exciter is already attached.
-    void attach_exciter(const table_settings& s, std::uint64_t stream_seed, const std::string& name);
+    void attach_exciter(const table_settings& s, std::uint64_t stream_seed,
+                        const std::string& name);
     void detach_exciter() noexcept;
     /// table::start; throws instrument_error if no exciter is attached or the interlock refuses.
     double start(double now, const excitation& e);
