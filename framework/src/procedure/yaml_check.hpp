@@ -1,0 +1,132 @@
+#pragma once
+/// A checked YAML reader shared by the input-file loaders and the plugin-parameter check.
+/// Every read reports what is wrong as a diagnostic (file:line:col, dotted path, message) and
+/// carries on, so that one pass over a file finds all of its problems.
+#include <yaml-cpp/yaml.h>
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::yaml_check {
+
+/// An allowed interval for a number, which also says itself in messages (" in [-90, 90]", " > 0").
+struct number_range {
+    std::optional<double> min, max;
+    bool min_exclusive = false;
+    bool contains(double v) const;
+    std::string describe() const;
+};
+inline number_range any_number() { return {}; }
+inline number_range positive() { return {0.0, std::nullopt, true}; }
+inline number_range non_negative() { return {0.0, std::nullopt, false}; }
+inline number_range between(double lo, double hi) { return {lo, hi, false}; }
+
+/// Shortest text that reads back as `v`, in plain decimals unless tiny or huge ("0.2",
+/// "100000", "1e+20").
+std::string format_number(double v);
+/// `v` to `digits` significant digits ("0.633"), for messages about computed values.
+std::string format_significant(double v, int digits = 3);
+
+/// Optimal-string-alignment distance (insertions, deletions, substitutions, transpositions).
+std::size_t edit_distance(const std::string& a, const std::string& b);
+/// The candidate closest to `word` (case-insensitive), or "" if none is close enough to be a
+/// plausible typo.
+std::string closest(const std::string& word, const std::vector<std::string>& candidates);
+/// "; did you mean 'x'?" for the closest candidate, or "".
+std::string did_you_mean(const std::string& word, const std::vector<std::string>& candidates);
+/// "a, b or c".
+std::string join_alternatives(const std::vector<std::string>& words);
+
+/// A node with where it sits: the key it is the value of (undefined for list elements) and its
+/// dotted path ("mountings[2].alpha_deg").
+struct field {
+    YAML::Node key;
+    YAML::Node value;
+    std::string path;
+};
+
+/// `base.key` (or `key` when base is empty) and `base[i]`.
+std::string child_path(const std::string& base, const std::string& key);
+std::string element_path(const std::string& base, std::size_t i);
+
+/// How a value reads in a message: "ninety" in quotes, 120, a map, a list, nothing.
+std::string describe(const YAML::Node& value);
+
+/// Collects diagnostics for one file and reads checked values from it. Each reader returns
+/// nothing (and reports) when the value is of the wrong type or out of range.
+class checker {
+public:
+    checker(std::string file, std::vector<diagnostic>& diagnostics);
+
+    const std::string& file() const { return file_; }
+    std::vector<diagnostic>& diagnostics() { return diagnostics_; }
+    std::size_t count() const { return diagnostics_.size(); }
+
+    /// 1-based location of a node (yaml-cpp marks are 0-based); unknown parts are 0.
+    source_location where(const YAML::Node& n) const;
+    /// The value's location, or the key's when the value is empty or has no mark.
+    source_location where(const field& f) const;
+
+    /// Where the key of `f` is ("excitation:"), or its value's location when it has no key
+    /// (the root, a list element): where to say that something inside it is missing.
+    source_location where_key(const field& f) const;
+
+    void report(const source_location& at, const std::string& path, const std::string& message);
+    void report(const field& f, const std::string& message) { report(where(f), f.path, message); }
+
+    std::optional<double> number(const field& f, const number_range& r = {});
+    /// An integral number in [lo, hi] (given as 2 or 2.0).
+    std::optional<int> integer(const field& f, int lo, int hi);
+    std::optional<bool> boolean(const field& f);
+    std::optional<std::string> string(const field& f);
+    /// A string that must be one of `choices` (with a suggestion when it is not).
+    std::optional<std::string> choice(const field& f, const std::vector<std::string>& choices);
+    /// A list of numbers, each in `r`; `length` exact when given; never empty.
+    std::optional<std::vector<double>> numbers(const field& f, std::optional<std::size_t> length,
+                                               const number_range& r = {});
+    /// The elements of a list (reported and empty when `f` is not a list).
+    std::vector<field> elements(const field& f);
+
+private:
+    std::string file_;
+    std::vector<diagnostic>& diagnostics_;
+};
+
+/// A map whose keys must be among `known`: unknown keys (with a suggestion), duplicate keys and
+/// non-map values are reported on construction; fields are then looked up by name.
+class map_view {
+public:
+    map_view(checker& c, const field& f, std::vector<std::string> known);
+
+    bool is_map() const { return is_map_; }
+    const field& self() const { return self_; }
+    bool has(const std::string& key) const { return find(key) != nullptr; }
+    /// The field, if present.
+    std::optional<field> get(const std::string& key) const;
+    /// The field; reported as missing (at the map) when absent.
+    std::optional<field> require(const std::string& key);
+
+private:
+    const field* find(const std::string& key) const;
+    checker& checker_;
+    field self_;
+    bool is_map_ = false;
+    std::vector<std::pair<std::string, field>> entries_;
+};
+
+/// The `format:` key every input file starts with, checked before anything else. Returns false
+/// when it names another format: the rest of the file is then not checked (it would only
+/// produce a screenful of unknown keys).
+bool check_format(checker& c, const YAML::Node& root, const std::string& expected);
+
+/// Parse YAML text; a syntax error becomes the one diagnostic (at its mark) of a
+/// validation_error thrown at once, since nothing after it can be read.
+YAML::Node parse(const std::string& text, const std::string& file);
+/// Read a whole file (validation_error naming the file if it cannot be read).
+std::string read_text(const std::string& file);
+
+}  // namespace triaxcal::yaml_check

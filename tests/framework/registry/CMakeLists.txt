@@ -1,0 +1,1 @@
+triaxcal_add_test(parameter_check_test SOURCES parameter_check_test.cpp LIBRARIES triaxcal_host)
