@@ -6,3 +6,17 @@ target_include_directories(test_matrix_lsq_core PRIVATE ${methods_testing})
 
 triaxcal_add_test(test_method_support SOURCES test_method_support.cpp
   LIBRARIES triaxcal_sdk GTest::gmock)
+
+# The plugin as the host loads it (registry, manifest, ABI descriptor), on synthetic records.
+triaxcal_add_test(test_matrix_lsq_records SOURCES test_matrix_lsq_records.cpp
+  LIBRARIES triaxcal_host GTest::gmock)
+target_include_directories(test_matrix_lsq_records PRIVATE ${methods_testing})
+target_compile_definitions(test_matrix_lsq_records PRIVATE
+  TRIAXCAL_PLUGIN_UNDER_TEST_DIR="$<TARGET_FILE_DIR:matrix-lsq>")
+add_dependencies(test_matrix_lsq_records matrix-lsq)
+
+if(TRIAXCAL_BUILD_BENCHMARKS)
+  add_executable(bench_matrix_lsq_core bench_matrix_lsq_core.cpp)
+  target_link_libraries(bench_matrix_lsq_core PRIVATE triaxcal_matrix_lsq_core benchmark::benchmark)
+  target_include_directories(bench_matrix_lsq_core PRIVATE ${methods_testing})
+endif()

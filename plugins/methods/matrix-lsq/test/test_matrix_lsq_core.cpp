@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "clamp_noise.hpp"
 #include "matrix_lsq_core.hpp"
 #include "synthetic_records.hpp"
 #include "triaxcal/error.hpp"
@@ -161,6 +162,7 @@ TEST(MatrixLsqCore, CovarianceShowsSzQCorrelationOfTheSingleClamp) {
     const double c = std::cos(35 * std::numbers::pi / 180), s = std::sin(35 * std::numbers::pi / 180);
     const double g = standard_gravity;
     const double expected = -g * c / std::sqrt(s * s / 2 + g * g * c * c);
+    EXPECT_NEAR(clamp_noise(0.02, 10000).rho, expected, 1e-15);
     for (int i = 0; i < 3; ++i) {
         const int sz = 3 * i + 2, sx = 3 * i, q = 9 + i;
         const double r_zq = e.covariance[sz * 12 + q] / (sigma(e, sz) * sigma(e, q));
@@ -171,14 +173,9 @@ TEST(MatrixLsqCore, CovarianceShowsSzQCorrelationOfTheSingleClamp) {
 }
 
 // MEMS with white noise σ = 0.02 m/s², 1 m/s², N = 10000 samples (10 periods at 1 Hz, 1 kHz):
-// each quadrature of a phasor is off by σ_AC = σ√(2/N) = 2.8e-4 and each mean by
-// σ_DC = σ/√N = 2e-4. With equal weights the normal matrix decouples (Σ sinα = Σ cosα = 0):
-//  - Re S_ix, Re S_iy: AC lever cosθ·sinα and DC lever g·sinθ·sinα (4 m/s²), summed over four
-//    positions: u = 1/√(2cos²θ/σ_AC² + 2g²sin²θ/σ_DC²) = 2.5e-5;
-//  - Re S_iz: DC rows cannot help (u_z = cosθ for all, collinear with q_i):
-//    u = σ_AC/(2·sinθ) = 2.5e-4; q_i: u = σ_DC/(2·√(1−ρ²)) = 2.0e-3 with ρ of the test above;
-//  - Im S_ij (AC rows only): σ_AC/(√2·cosθ) = 2.4e-4 for j = x, y and σ_AC/(2·sinθ) for z.
-// The 0.3 % main and 0.003 transverse limits are > 10σ; the sharper check is 5σ each.
+// σ_AC = σ√(2/N) = 2.8e-4, σ_DC = σ/√N = 2e-4, so (clamp_noise.hpp) u(Re S_ix, Re S_iy) = 2.5e-5,
+// u(S_iz) = 2.5e-4, u(Im S_ix, Im S_iy) = 2.4e-4, u(q_i) = 2.0e-3. The 0.3 % main and 0.003
+// transverse limits are > 10σ; the sharper check is 5σ for each parameter.
 TEST(MatrixLsqCore, NoisyMemsWithinNoiseDerivedTolerance) {
     dut_truth truth = mems_truth();
     truth.noise_rms = 0.02;
@@ -186,21 +183,16 @@ TEST(MatrixLsqCore, NoisyMemsWithinNoiseDerivedTolerance) {
     std::mt19937_64 rng(2018);
     const matrix_lsq_estimate e = estimate(make_group(truth, four_clamp_positions(), 1.0, 1, 10000, &rng), h, 1.0);
     ASSERT_TRUE(e.has_covariance);
-    const double c = std::cos(35 * std::numbers::pi / 180), s = std::sin(35 * std::numbers::pi / 180);
-    const double g = standard_gravity, s_ac = 0.02 * std::sqrt(2.0 / 10000), s_dc = 0.02 / 100;
-    const double rho = g * c / std::sqrt(s * s / 2 + g * g * c * c);
-    const double u_re_xy = 1 / std::sqrt(2 * c * c / (s_ac * s_ac) + 2 * g * g * s * s / (s_dc * s_dc));
-    const double u_z = s_ac / (2 * s), u_im_xy = s_ac / (std::sqrt(2.0) * c);
-    const double u_q = s_dc / (2 * std::sqrt(1 - rho * rho));
+    const clamp_noise u(0.02, 10000);
     for (int i = 0; i < 3; ++i) {
         for (int j = 0; j < 3; ++j) {
             const double err = e.sensitivity[i][j].real() - truth.sensitivity[i][j];
             if (i == j) EXPECT_LT(std::abs(err) / truth.sensitivity[i][i], 0.003) << i;
             else EXPECT_LT(std::abs(err), 0.003) << i << j;
-            EXPECT_LT(std::abs(err), 5 * (j == 2 ? u_z : u_re_xy)) << i << j;
-            EXPECT_LT(std::abs(e.sensitivity[i][j].imag()), 5 * (j == 2 ? u_z : u_im_xy)) << i << j;
+            EXPECT_LT(std::abs(err), 5 * (j == 2 ? u.re_z : u.re_xy)) << i << j;
+            EXPECT_LT(std::abs(e.sensitivity[i][j].imag()), 5 * (j == 2 ? u.im_z : u.im_xy)) << i << j;
         }
-        EXPECT_LT(std::abs(e.offset[i] - truth.offset[i]), 5 * u_q) << i;
+        EXPECT_LT(std::abs(e.offset[i] - truth.offset[i]), 5 * u.q) << i;
     }
 }
 
