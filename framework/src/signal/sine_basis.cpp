@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdint>
 #include <limits>
 #include <sstream>
 
@@ -48,14 +47,13 @@ bool sine_basis::on_grid(std::size_t k0, std::size_t len) const {
     const double first = t_[k0];
     const double scale = std::max(std::abs(first), std::abs(t_[k0 + len - 1]));
     const double tol = std::max(grid_tolerance_, representation_ulps * eps * scale);
-    // Plain double arithmetic and a flag as wide as a double lane: the loop vectorises.
     const double* tb = t_.data() + k0;
-    std::int64_t off = 0;
+    bool off = false;
     for (std::size_t j = 0; j < len; ++j) {
         const double d = tb[j] - (first + grid_offset_[j]);
         off |= !(std::abs(d) <= tol);  // written so that a NaN counts as off the grid
     }
-    return off == 0;
+    return !off;
 }
 
 void sine_basis::block(std::size_t k0, std::size_t len, double* c, double* s, double* tau) const {

@@ -9,9 +9,8 @@
 
 namespace triaxcal::signal_detail {
 
-/// Samples per block. Two blocks of basis (cos, sin, τ) stay in L1 while channels stream past,
-/// and the rotation recurrence is re-seeded exactly at every block start, so its rounding
-/// error never grows beyond a few hundred steps (~1e-14).
+/// Samples per block. A block of basis (cos, sin, τ) and the rotation table stay in L1 while
+/// the channels stream past; every block is re-seeded with an exact cos/sin at its start.
 inline constexpr std::size_t block_size = 256;
 
 /// Evaluates c_k = cos(ω·τ_k), s_k = sin(ω·τ_k) with τ_k = t_k − t_c, t_c the middle of the

@@ -69,9 +69,9 @@ TEST(sine_fit_4, converges_from_both_sides_and_on_a_non_integer_record) {
     }
 }
 
-TEST(sine_fit_3, long_uniform_record_with_the_recurrence_is_exact) {
-    // 10^6 samples, 3.3e3 non-integer periods and a clock offset: every block of the rotation
-    // recurrence must stay within rounding of direct cos/sin.
+TEST(sine_fit_3, long_uniform_record_with_the_rotation_table_is_exact) {
+    // 10^6 samples, 3.3e3 non-integer periods and a clock offset: every block rotated from
+    // its seed by the table must stay within rounding of direct cos/sin.
     const auto t = test::uniform_time(1000000, 10e3, 37.25);
     const double f = 33.3712;
     const std::complex<double> a[4] = {1.5, -0.2i, 0.01 * std::exp(0.3i), 4.0 * std::exp(-2.9i)};
@@ -108,9 +108,9 @@ TEST(sine_fit_3, non_uniform_time_base_is_exact) {
     EXPECT_NEAR(std::abs(f4.amplitude - a), 0, rel * std::abs(a));
 }
 
-TEST(sine_fit_3, time_base_with_a_gap_mixes_recurrence_and_direct_blocks) {
+TEST(sine_fit_3, time_base_with_a_gap_mixes_rotated_and_direct_blocks) {
     // Two uniform segments separated by a 0.123 s gap: the block holding the gap is evaluated
-    // directly, the others by recurrence; both must agree.
+    // directly, the others by rotation; both must agree.
     std::vector<double> t = test::uniform_time(2000, 1000.0);
     const auto second = test::uniform_time(2000, 1000.0, 2.123);
     t.insert(t.end(), second.begin(), second.end());

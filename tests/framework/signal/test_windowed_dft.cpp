@@ -106,7 +106,7 @@ TEST(windowed_dft, at_the_exact_frequency_only_the_image_leaks) {
 
 TEST(windowed_dft, agrees_with_a_direct_dft) {
     // Noise plus a tone at an arbitrary frequency, on a time base that starts late: the
-    // recurrence, the Chebyshev window harmonics and the centred origin against a plain sum.
+    // rotation table, the Chebyshev window harmonics and the centred origin against a plain sum.
     const std::size_t n = 4099;
     const auto t = test::uniform_time(n, 250.0, 1234.5);
     auto y = test::sinusoid(t, 0.8 * std::exp(1.9i), 3.217, -0.2);
