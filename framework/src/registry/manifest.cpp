@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
@@ -97,7 +98,8 @@ std::optional<std::string> read_string(reader& r, const YAML::Node& n, const std
 
 std::optional<double> read_number(reader& r, const YAML::Node& n, const std::string& path) {
     double v = 0;
-    if (n.IsScalar() && YAML::convert<double>::decode(n, v)) return v;
+    // .nan would make every range comparison false; .inf stays (an unbounded limit).
+    if (n.IsScalar() && YAML::convert<double>::decode(n, v) && !std::isnan(v)) return v;
     r.fail(n, path, "expected a number, got " + describe(n));
     return std::nullopt;
 }

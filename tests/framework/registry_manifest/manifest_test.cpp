@@ -235,7 +235,8 @@ TEST(parse_manifest, parameter_types_defaults_and_ranges) {
         "  gains: {type: vector, length: 2, default: [1, x, 3]}\n"   // 11
         "  what: {type: complex}\n"                                  // 12
         "  bare: {unit: m}\n"                                        // 13
-        "  count: {type: number}\n"));                               // 14
+        "  count: {type: number}\n"                                  // 14
+        "  ratio: {type: number, max: .nan}\n"));                    // 15
     EXPECT_EQ(find_diag(ds, "parameters.count.default").where.line, 8);
     EXPECT_NE(find_diag(ds, "parameters.level.default").message.find("out of range (expected in [0, 1])"),
               std::string::npos);
@@ -247,5 +248,6 @@ TEST(parse_manifest, parameter_types_defaults_and_ranges) {
     EXPECT_EQ(find_diag(ds, "parameters.what.type").where.line, 12);
     EXPECT_EQ(find_diag(ds, "parameters.bare.type").where.line, 13);
     EXPECT_NE(find_diag(ds, "parameters.count").message.find("twice"), std::string::npos);
-    EXPECT_EQ(ds.size(), 9u);
+    EXPECT_EQ(find_diag(ds, "parameters.ratio.max").where.column, 30);  // NaN is no bound
+    EXPECT_EQ(ds.size(), 10u);
 }
