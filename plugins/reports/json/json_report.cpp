@@ -10,7 +10,8 @@
 
 namespace {
 
-using nlohmann::json;
+// ordered: keys stay in the documented order (format, method, dut, …) for a human reader.
+using json = nlohmann::ordered_json;
 
 /// A number, or null where the method did not determine it. JSON has no NaN or infinity:
 /// those are written as null too (nlohmann would do the same, silently).

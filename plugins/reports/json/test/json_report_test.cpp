@@ -140,6 +140,17 @@ TEST(json_report, round_trips_every_field_exactly) {
     EXPECT_FALSE(sparse.contains("covariance"));  // omitted when the method gives none
     EXPECT_TRUE(sparse["parameters"].is_array() && sparse["parameters"].empty());
     EXPECT_FALSE(fs::exists(out / "results.json.part"));
+
+    // Keys in the order of docs/results-format.md, for whoever reads the file.
+    std::ifstream in(out / "results.json");
+    const auto ordered = nlohmann::ordered_json::parse(in);
+    std::vector<std::string> keys, point_keys;
+    for (const auto& item : ordered.items()) keys.push_back(item.key());
+    for (const auto& item : ordered["points"][0].items()) point_keys.push_back(item.key());
+    EXPECT_EQ(keys, (std::vector<std::string>{"format", "method", "dut", "unit", "verdict", "notes",
+                                              "run", "points"}));
+    EXPECT_EQ(point_keys, (std::vector<std::string>{"frequency_hz", "sensitivity", "phase_deg",
+                                                    "offset", "fit", "parameters", "covariance"}));
     fs::remove_all(out);
 }
 
