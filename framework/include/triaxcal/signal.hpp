@@ -49,7 +49,7 @@ enum class amplitude_estimator { sine_fit, dft_hann, dft_flattop, dft_rectangula
 
 /// Everything a method needs from one record, at the excitation frequency.
 struct record_amplitudes {
-    double frequency_hz = 0;       ///< frequency used (fitted on the reference when 4-parameter)
+    double frequency_hz = 0;       ///< nominal frequency, at which the reference was fitted
     complex reference_accel;       ///< reference acceleration phasor, m/s² (a = jω·v for velocity)
     std::array<complex, 3> dut{};  ///< DUT output phasors; for an unsynchronized DUT their common
                                    ///< phase is arbitrary (own time base), relative phases valid

@@ -34,3 +34,9 @@ parameters:
     max: 1.0e6
     default: 1
     description: vibrometer output on the reference channel, volts per m/s
+  fail_on_block:
+    type: integer
+    min: 0
+    max: 1.0e9
+    default: 0
+    description: fault injection for tests of the safe state; the n-th fetch fails with a simulated FIFO overrun (0 = never)

@@ -15,6 +15,7 @@ sim_daq::sim_daq(const instrument_context& c)
     settings_.bits = static_cast<int>(c.settings.number("bits"));
     settings_.range_v = c.settings.number("range_v");
     settings_.scale_v_per_mps = c.settings.number("scale_v_per_mps");
+    fail_on_block_ = static_cast<long>(c.settings.number_or("fail_on_block", 0));
     world_ = sim::world::attach(c.bench_id);
 }
 
@@ -60,6 +61,9 @@ daq_block sim_daq::fetch() {
                                           " s, before the acquisition ends at " +
                                           std::to_string(end) + " s");
     armed_ = false;
+    if (fail_on_block_ > 0 && ++blocks_ == fail_on_block_)
+        throw instrument_error(role_, "simulated FIFO overrun on block " + std::to_string(blocks_) +
+                                          " (fault injected by fail_on_block)");
     sim::reference_acquisition r = world_->acquire_reference(t0_, duration_s_, role_);
     if (r.clipped > 0)
         host_->log_warning(role_ + ": " + std::to_string(r.clipped) + " of " +

@@ -13,7 +13,7 @@ namespace triaxcal::instruments {
 class sim_daq final : public daq {
 public:
     static constexpr const char* version = "1.0.0";
-    /// Reads sample_rate_hz, bits, range_v, scale_v_per_mps; attaches to the bench's world.
+    /// Reads sample_rate_hz, bits, range_v, scale_v_per_mps, fail_on_block; attaches to the bench's world.
     explicit sim_daq(const instrument_context& c);
     ~sim_daq() override;
     std::string identity() const override;
@@ -38,6 +38,8 @@ private:
     bool armed_ = false;
     double t0_ = 0;
     double duration_s_ = 0;
+    long fail_on_block_ = 0;  ///< fault injection: the n-th fetch fails (0 = never)
+    long blocks_ = 0;
 };
 
 }  // namespace triaxcal::instruments

@@ -9,7 +9,7 @@
 #include "cli/commands.hpp"
 #include "procedure/loader.hpp"
 
-namespace triaxcal::testing {
+namespace triaxcal::it {
 
 cli_result triaxcal_cli(const std::vector<std::string>& args) {
     std::istringstream in;
@@ -47,4 +47,4 @@ std::complex<double> expected_transfer(const dut_description& d, int i, int j, d
     return t.sensitivity[i][j] * h;
 }
 
-}  // namespace triaxcal::testing
+}  // namespace triaxcal::it

@@ -3,13 +3,14 @@
 // build/bin, so it finds the build tree's plugins the same way) and reading what it wrote.
 #include <nlohmann/json.hpp>
 
+#include <complex>
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "triaxcal/dut.hpp"
 
-namespace triaxcal::testing {
+namespace triaxcal::it {
 
 struct cli_result {
     int code = -1;
@@ -28,4 +29,4 @@ dut_description load_dut_file(const std::string& relative);
 /// high-pass (and low-pass) of dut.simulation, entry (i, j).
 std::complex<double> expected_transfer(const dut_description& d, int i, int j, double f);
 
-}  // namespace triaxcal::testing
+}  // namespace triaxcal::it

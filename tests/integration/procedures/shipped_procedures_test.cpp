@@ -16,7 +16,7 @@
 #include "triaxcal/geometry.hpp"
 
 using namespace triaxcal;
-using namespace triaxcal::testing;
+using namespace triaxcal::it;
 
 namespace {
 
@@ -25,7 +25,7 @@ struct scenario {
     const char* dut;
 };
 
-std::string name_of(const testing::TestParamInfo<scenario>& info) {
+std::string name_of(const ::testing::TestParamInfo<scenario>& info) {
     std::string s = std::string(info.param.procedure) + "_" + info.param.dut;
     for (auto& c : s)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';

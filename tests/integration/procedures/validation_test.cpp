@@ -6,7 +6,7 @@
 
 #include "run_helpers.hpp"
 
-using namespace triaxcal::testing;
+using namespace triaxcal::it;
 namespace fs = std::filesystem;
 
 TEST(validate, shipped_procedures_are_valid) {
