@@ -36,10 +36,8 @@ calibration_result analyze(registry::plugin_registry& plugins, const record_set&
     result.unit = records.header.unit + " per m/s^2";
     try {
         result.points = estimator->analyze(records, params);
-    } catch (const error&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw plugin_error("method " + method + ": " + e.what());
+    } catch (...) {
+        rethrow_as_framework_error("method " + method);
     }
     return result;
 }

@@ -57,9 +57,9 @@ auto bench_session::guarded(const bound& b, const char* what, F&& f) -> decltype
     try {
         return f();
     } catch (const aborted&) {
-        throw;
+        rethrow_as_framework_error(b.plugin);
     } catch (const instrument_error&) {
-        throw;
+        rethrow_as_framework_error(b.plugin);
     } catch (const std::exception& e) {
         throw instrument_error(b.role + " (" + b.plugin + ")", std::string(what) + ": " + e.what());
     }

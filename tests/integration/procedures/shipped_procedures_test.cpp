@@ -42,8 +42,13 @@ TEST_P(shipped, recovers_the_simulated_truth) {
     const auto r = triaxcal_cli({"run", source(std::string("procedures/") + proc), "--dut",
                                  source(std::string("examples/duts/") + dut_file), "--yes", "--quiet",
                                  "--seed", "11", "--out", dir.string()});
-    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    // A completed run exits 0 (pass) or 1 (fail: the procedure's ±5 % limit on the main
+    // sensitivity; the piezo's high-pass takes 7 % off at 0.2 Hz, so it fails there, rightly).
+    ASSERT_TRUE(r.code == 0 || r.code == 1) << r.out << r.err;
     const auto res = read_json(dir / "results.json");
+    const std::string verdict = res["verdict"];
+    if (r.code == 0) EXPECT_TRUE(verdict == "pass" || verdict == "not-set") << verdict;  // not-set: no limits
+    else EXPECT_EQ(verdict, "fail");
     const dut_description dut = load_dut_file(std::string("examples/duts/") + dut_file);
     const auto& truth = *dut.simulation;
     const double nominal = dut.nominal_sensitivity;
