@@ -79,7 +79,7 @@ void read_role(checker& c, const field& f, const std::string& role,
     if (!m.is_map()) return;
     role_binding binding;
     binding.role = role;
-    binding.where = c.where(f);
+    binding.where = c.where_key(f);
 
     const auto settings = m.get("settings");
     if (is_exciter && settings && settings->value.IsMap()) {
@@ -96,9 +96,9 @@ void read_role(checker& c, const field& f, const std::string& role,
         if (const auto id = c.string(*p)) {
             binding.plugin = *id;
             if (const auto* manifest = instrument_for(c, *p, plugins, *id, role))
-                registry::check_parameters(*manifest, settings ? settings->value : YAML::Node(),
-                                           yaml_check::child_path(f.path, "settings"), c.file(),
-                                           binding.settings, c.diagnostics());
+                check_plugin_parameters(c, *manifest, settings,
+                                        yaml_check::child_path(f.path, "settings"), binding.where,
+                                        binding.settings);
         }
     }
     if (is_exciter) {
@@ -147,8 +147,8 @@ void read_bench(checker& c, const YAML::Node& root, const registry::plugin_regis
                  "not given, and the default positioner operator-prompt is not installed");
         return;
     }
-    registry::check_parameters(*prompt, YAML::Node(), "roles.positioner.settings", c.file(),
-                               binding.settings, c.diagnostics());
+    check_plugin_parameters(c, *prompt, std::nullopt, "roles.positioner.settings", binding.where,
+                            binding.settings);
     b.roles["positioner"] = std::move(binding);
 }
 

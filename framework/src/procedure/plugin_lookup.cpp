@@ -26,4 +26,14 @@ const registry::manifest* find_plugin(yaml_check::checker& c, const yaml_check::
     return nullptr;
 }
 
+void check_plugin_parameters(yaml_check::checker& c, const registry::manifest& m,
+                             const std::optional<yaml_check::field>& given, const std::string& path,
+                             const source_location& owner, parameter_map& out) {
+    const std::size_t before = c.count();
+    registry::check_parameters(m, given ? given->value : YAML::Node(), path, c.file(), out,
+                               c.diagnostics());
+    for (std::size_t i = before; i < c.count(); ++i)
+        if (c.diagnostics()[i].where.line == 0) c.diagnostics()[i].where = owner;
+}
+
 }  // namespace triaxcal::procedure

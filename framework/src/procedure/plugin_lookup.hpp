@@ -14,4 +14,11 @@ const registry::manifest* find_plugin(yaml_check::checker& c, const yaml_check::
                                       const registry::plugin_registry& plugins,
                                       const std::string& id, const std::string& kind);
 
+/// registry::check_parameters on `given` (absent: none given). A required parameter missing
+/// from absent settings has no place of its own in the file: it is reported at `owner`, the
+/// thing that named the plugin.
+void check_plugin_parameters(yaml_check::checker& c, const registry::manifest& m,
+                             const std::optional<yaml_check::field>& given, const std::string& path,
+                             const source_location& owner, parameter_map& out);
+
 }  // namespace triaxcal::procedure

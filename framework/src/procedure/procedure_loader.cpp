@@ -51,9 +51,8 @@ void read_method(checker& c, const map_view& m, const registry::plugin_registry&
     p.method = *id;
     method = find_plugin(c, *f, plugins, *id, "method");
     if (!method) return;
-    const auto params = m.get("method_parameters");
-    registry::check_parameters(*method, params ? params->value : YAML::Node(), "method_parameters",
-                               c.file(), p.method_parameters, c.diagnostics());
+    check_plugin_parameters(c, *method, m.get("method_parameters"), "method_parameters",
+                            c.where(*f), p.method_parameters);
 }
 
 void read_reports(checker& c, const map_view& m, const registry::plugin_registry& plugins,
@@ -63,14 +62,13 @@ void read_reports(checker& c, const map_view& m, const registry::plugin_registry
         report_spec r;
         r.where = c.where(item);
         field id_field = item;
-        YAML::Node settings;
-        std::string settings_path = yaml_check::child_path(item.path, "settings");
+        std::optional<field> settings;
         if (item.value.IsMap()) {
             map_view rm(c, item, {"format", "settings"});
             const auto format = rm.require("format");
             if (!format) continue;
             id_field = *format;
-            if (const auto s = rm.get("settings")) settings = s->value;
+            settings = rm.get("settings");
         } else if (!item.value.IsScalar()) {
             c.report(item, "expected a report id or {format: id, settings: {...}}, got " +
                                yaml_check::describe(item.value));
@@ -81,8 +79,8 @@ void read_reports(checker& c, const map_view& m, const registry::plugin_registry
         r.format = *id;
         const registry::manifest* manifest = find_plugin(c, id_field, plugins, *id, "report");
         if (!manifest) continue;
-        registry::check_parameters(*manifest, settings, settings_path, c.file(), r.settings,
-                                   c.diagnostics());
+        check_plugin_parameters(c, *manifest, settings,
+                                yaml_check::child_path(item.path, "settings"), r.where, r.settings);
         p.reports.push_back(std::move(r));
     }
 
@@ -98,8 +96,8 @@ void read_reports(checker& c, const map_view& m, const registry::plugin_registry
     }
     report_spec r;
     r.format = always_written_report;
-    registry::check_parameters(*json, YAML::Node(), "reports.json.settings", c.file(), r.settings,
-                               c.diagnostics());
+    r.where = list ? c.where_key(*list) : c.where_key(m.self());
+    check_plugin_parameters(c, *json, std::nullopt, "reports.json.settings", r.where, r.settings);
     p.reports.push_back(std::move(r));
 }
 

@@ -49,7 +49,7 @@ TEST_F(bench_file, limits_become_the_exciters_reserved_settings) {
     EXPECT_EQ(e.settings.number("transverse_percent"), 0.0);  // manifest default
     EXPECT_EQ(e.settings.number("limit.velocity_mps"), 0.8);
     EXPECT_EQ(e.settings.number("limit.min_frequency_hz"), 0.1);
-    EXPECT_EQ(e.where.line, 5);
+    EXPECT_EQ(e.where.line, 4);  // the `exciter:` key
     EXPECT_EQ(b.roles.at("daq").settings.number("bits"), 16.0);
     // No positioner given: the operator is prompted.
     EXPECT_EQ(b.roles.at("positioner").plugin, "operator-prompt");

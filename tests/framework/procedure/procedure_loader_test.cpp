@@ -156,6 +156,23 @@ TEST_F(procedure_loader, method_parameters_are_checked_against_the_manifest) {
               "'max_condtion' for matrix-lsq; did you mean 'max_condition'?");
 }
 
+TEST_F(procedure_loader, a_missing_required_parameter_is_reported_at_the_method) {
+    dir.write("plugins/methods/needs-gain/plugin.yaml",
+              "format: triaxcal-plugin/1\nid: needs-gain\nkind: method\nversion: 1.0.0\n"
+              "abi: \"1.0\"\nlibrary: triaxcal_needs_gain\n"
+              "parameters:\n  gain: {type: number, description: amplifier gain}\n");
+    const registry::plugin_registry more({dir.path() / "plugins"});
+    const auto d = diagnostics_of([&] {
+        load_procedure_text("format: triaxcal-procedure/1\nname: t\nmethod: needs-gain\n" +
+                                four_clamps + simple_excitation,
+                            "p.yaml", more);
+    });
+    ASSERT_EQ(d.size(), 1u) << ::testing::PrintToString(d);
+    EXPECT_EQ(d[0],
+              "p.yaml:3:9: method_parameters.gain: missing required parameter of needs-gain "
+              "(amplifier gain)");
+}
+
 TEST_F(procedure_loader, reports_are_report_plugins_with_checked_settings) {
     const procedure p = load(header + four_clamps + simple_excitation +
                              "reports:\n"
