@@ -54,7 +54,34 @@ std::optional<mounting> build(checker& c, const field& f, Build&& make) {
     }
 }
 
-std::optional<mounting> read_one(checker& c, const field& f, std::string& instruction) {
+
+std::string vector_text(const vec3& v) {
+    const auto component = [](double x) {
+        return yaml_check::format_significant(std::abs(x) < zero_component ? 0.0 : x);
+    };
+    return "[" + component(v[0]) + ", " + component(v[1]) + ", " + component(v[2]) + "]";
+}
+
+std::string span_text(int rank) {
+    switch (rank) {
+        case 3:
+            return "3-D";
+        case 2:
+            return "a plane";
+        case 1:
+            return "a line";
+        default:
+            return "nothing";
+    }
+}
+
+std::string count_text(int n, const char* what) {
+    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
+}
+
+}  // namespace
+
+std::optional<mounting> read_mounting(checker& c, const field& f, std::string& instruction) {
     if (!f.value.IsMap()) {
         c.report(f,
                  "expected a map ({fixture: axis, axis: x}, {fixture: clamp, theta_deg: 35, "
@@ -98,32 +125,6 @@ std::optional<mounting> read_one(checker& c, const field& f, std::string& instru
     return build(c, f, [&] { return vector_mounting(*motion, *up_vec); });
 }
 
-std::string vector_text(const vec3& v) {
-    const auto component = [](double x) {
-        return yaml_check::format_significant(std::abs(x) < zero_component ? 0.0 : x);
-    };
-    return "[" + component(v[0]) + ", " + component(v[1]) + ", " + component(v[2]) + "]";
-}
-
-std::string span_text(int rank) {
-    switch (rank) {
-        case 3:
-            return "3-D";
-        case 2:
-            return "a plane";
-        case 1:
-            return "a line";
-        default:
-            return "nothing";
-    }
-}
-
-std::string count_text(int n, const char* what) {
-    return std::to_string(n) + " " + what + (n == 1 ? "" : "s");
-}
-
-}  // namespace
-
 bool read_mountings(checker& c, const field& f, procedure& p) {
     const auto items = c.elements(f);
     if (f.value.IsSequence() && items.empty()) {
@@ -133,7 +134,7 @@ bool read_mountings(checker& c, const field& f, procedure& p) {
     bool all = f.value.IsSequence();
     for (const field& item : items) {
         std::string instruction;
-        const auto m = read_one(c, item, instruction);
+        const auto m = read_mounting(c, item, instruction);
         if (!m) {
             all = false;
             continue;

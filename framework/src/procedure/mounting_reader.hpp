@@ -7,6 +7,11 @@
 
 namespace triaxcal::procedure {
 
+/// One mounting map, in any of its three forms; its optional `instruction:` goes to
+/// `instruction`. Reported and empty when it cannot be read. (Record sets use it too.)
+std::optional<mounting> read_mounting(yaml_check::checker& c, const yaml_check::field& f,
+                                      std::string& instruction);
+
 /// Fill p.mountings, p.mounting_where and p.mounting_instructions from the list `f`. Returns
 /// true when every mounting was read (so the set can be checked as a whole).
 bool read_mountings(yaml_check::checker& c, const yaml_check::field& f, procedure& p);

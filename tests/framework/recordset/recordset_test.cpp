@@ -100,11 +100,11 @@ TEST(recordset, round_trip_is_bit_exact) {
 
 TEST(recordset, every_index_problem_is_reported_with_its_location) {
     const std::string text =
-        "format: triaxcal-recordset/9\n"          // line 1
-        "dut: {id: D, output: {kind: digitl, unit: m/s^2}, dc_response: true}\n"
+        "format: triaxcal-recordset/1\n"
+        "dut: {id: D, output: {kind: digitl, unit: m/s^2}, dc_response: true}\n"   // line 2
         "reference: {quantity: velocity, unit: m/s}\n"
         "records:\n"
-        "  - file: a.csv\n"                        // line 5
+        "  - file: a.csv\n"                                                         // line 5
         "    mounting: {fixture: clamp, theta_deg: ninety, alpha_deg: 0}\n"
         "    frequency_hz: -1\n"
         "    colour: red\n";
@@ -112,16 +112,27 @@ TEST(recordset, every_index_problem_is_reported_with_its_location) {
         recordset::read_text(text, "rs.yaml", ".");
         FAIL() << "expected a validation_error";
     } catch (const validation_error& e) {
-        const auto& d = e.diagnostics();
-        ASSERT_EQ(d.size(), 5u) << e.what();
-        EXPECT_EQ(d[0].str(), "rs.yaml:1:9: format: expected \"triaxcal-recordset/1\", got \"triaxcal-recordset/9\"");
-        EXPECT_EQ(d[1].str(), "rs.yaml:2:29: dut.output.kind: expected digital or analog, got \"digitl\"");
-        EXPECT_EQ(d[2].where.line, 8);  // unknown key "colour"
-        EXPECT_EQ(d[2].path, "records[0].colour");
-        EXPECT_EQ(d[3].where.line, 6);
-        EXPECT_EQ(d[3].path, "records[0].mounting.theta_deg");
-        EXPECT_EQ(d[4].str(), "rs.yaml:7:19: records[0].frequency_hz: expected a frequency > 0");
+        const std::string all = e.what();
+        EXPECT_EQ(e.diagnostics().size(), 4u) << all;
+        EXPECT_NE(all.find("rs.yaml:2:29: dut.output.kind:"), std::string::npos) << all;
+        EXPECT_NE(all.find("digitl"), std::string::npos) << all;
+        EXPECT_NE(all.find("rs.yaml:8:5: records[0].colour: unknown key"), std::string::npos) << all;
+        EXPECT_NE(all.find("rs.yaml:6:43: records[0].mounting.theta_deg:"), std::string::npos) << all;
+        EXPECT_NE(all.find("rs.yaml:7:19: records[0].frequency_hz:"), std::string::npos) << all;
     }
+}
+
+TEST(recordset, another_format_is_refused_on_its_line) {
+    try {
+        recordset::read_text("format: triaxcal-recordset/9\nrecords: []\n", "rs.yaml", ".");
+        FAIL();
+    } catch (const validation_error& e) {
+        ASSERT_EQ(e.diagnostics().size(), 1u);
+        EXPECT_EQ(e.diagnostics()[0].where.line, 1);
+        EXPECT_NE(std::string(e.what()).find("triaxcal-recordset/1"), std::string::npos) << e.what();
+    }
+    // A syntax error is reported at its mark.
+    EXPECT_THROW(recordset::read_text("format: [\n", "rs.yaml", "."), validation_error);
 }
 
 TEST(recordset, damaged_csv_names_file_and_line) {
