@@ -4,9 +4,6 @@ triaxcal_add_test(test_matrix_lsq_core SOURCES test_matrix_lsq_core.cpp
   LIBRARIES triaxcal_matrix_lsq_core GTest::gmock)
 target_include_directories(test_matrix_lsq_core PRIVATE ${methods_testing})
 
-triaxcal_add_test(test_method_support SOURCES test_method_support.cpp
-  LIBRARIES triaxcal_sdk GTest::gmock)
-
 # The plugin as the host loads it (registry, manifest, ABI descriptor), on synthetic records.
 triaxcal_add_test(test_matrix_lsq_records SOURCES test_matrix_lsq_records.cpp
   LIBRARIES triaxcal_host GTest::gmock)

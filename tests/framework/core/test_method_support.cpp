@@ -1,5 +1,5 @@
 // The SDK helpers for method authors (triaxcal/method_support.hpp). They live in libtriaxcal;
-// their tests sit with the methods that use them.
+// their tests mirror the source tree (framework/src/core).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
