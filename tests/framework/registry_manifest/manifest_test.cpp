@@ -55,17 +55,36 @@ const char* good_head =
 }  // namespace
 
 TEST(parse_manifest, draft_example_parses) {
-    // The YAML block of docs/plugin-manifest-draft.txt: from its `format:` line up to the
-    // prose line "(a parameter without default …)".
-    std::ifstream draft(fs::path(TRIAXCAL_SOURCE_DIR) / "docs/plugin-manifest-draft.txt");
-    ASSERT_TRUE(draft) << "docs/plugin-manifest-draft.txt";
-    std::string line, yaml;
-    bool inside = false;
-    while (std::getline(draft, line)) {
-        if (line.rfind("format: triaxcal-plugin/1", 0) == 0) inside = true;
-        if (line.rfind("  (", 0) == 0) break;
-        if (inside) yaml += line + "\n";
-    }
+    // The example that the manifest format was first specified with (every key, comments).
+    const std::string yaml =
+        "format: triaxcal-plugin/1\n"
+        "id: matrix-lsq                      # unique; must equal the id in the library's ABI descriptor\n"
+        "kind: method                        # method | instrument | report\n"
+        "version: 1.0.0\n"
+        "abi: \"1.0\"                          # SDK ABI major.minor the plugin was written for\n"
+        "library: triaxcal_matrix_lsq        # file lib<library>.so beside plugin.yaml (CMake: triaxcal_<name, - as _>)\n"
+        "description: one line\n"
+        "roles: [exciter]                    # instrument only: the bench roles it can fill\n"
+        "mountings:                          # method only: checked at validation without loading\n"
+        "  min: 4                            # minimum number of mountings\n"
+        "  max: 4                            # optional maximum\n"
+        "  motion_rank: 3                    # rank the motion directions must have\n"
+        "  max_condition: 50                 # max condition number of the motion directions\n"
+        "  axis_aligned: false               # every motion along a DUT axis\n"
+        "  all_axes_excited: false           # every motion direction with 3 non-zero components\n"
+        "parameters:                         # map name -> spec\n"
+        "  estimator:\n"
+        "    type: string                    # number | integer | boolean | string | vector\n"
+        "    choices: [sine-fit, dft-hann, dft-flattop, dft-rectangular]\n"
+        "    default: sine-fit\n"
+        "    description: amplitude estimator\n"
+        "  max_condition:\n"
+        "    type: number\n"
+        "    unit: \"\"                        # SI unit symbol, \"\" dimensionless\n"
+        "    min: 1\n"
+        "    max: 1.0e6\n"
+        "    default: 100\n"
+        "    description: refuse position sets whose design is worse conditioned than this\n";
     const manifest m = parse_manifest(write_manifest(yaml));
     EXPECT_EQ(m.id, "matrix-lsq");
     EXPECT_EQ(m.kind, "method");
