@@ -25,6 +25,23 @@ struct frequency_group {
 /// a non-positive frequency.
 TRIAXCAL_API std::vector<frequency_group> group_by_frequency(const record_set& records);
 
+/// The records at one frequency as an estimator consumes them: each record's amplitudes and
+/// its nominal mounting, in set order.
+struct frequency_amplitudes {
+    double frequency_hz = 0;
+    std::vector<record_amplitudes> amplitudes;
+    std::vector<mounting> mountings;
+};
+
+/// group_by_frequency, then estimate_amplitudes of every record with `estimator`: what every
+/// method does before its own estimator runs.
+TRIAXCAL_API std::vector<frequency_amplitudes> amplitudes_by_frequency(const record_set& records,
+                                                                      amplitude_estimator estimator);
+
+/// Per output axis, whether every record reports a non-zero fit residual, so 1/σ² weights can
+/// be used; false means unit weights (noise-free data: 1/0 would make one record all there is).
+TRIAXCAL_API std::array<bool, 3> noise_weighted_axes(std::span<const record_amplitudes> amplitudes);
+
 /// The method parameter `estimator` ("sine-fit", "dft-hann", "dft-flattop", "dft-rectangular")
 /// as an amplitude_estimator; "sine-fit" when the parameter is absent. Throws triaxcal::error
 /// naming the parameter on any other value.

@@ -35,6 +35,31 @@ std::vector<frequency_group> group_by_frequency(const record_set& records) {
     return groups;
 }
 
+std::vector<frequency_amplitudes> amplitudes_by_frequency(const record_set& records,
+                                                          amplitude_estimator estimator) {
+    std::vector<frequency_amplitudes> out;
+    for (const frequency_group& group : group_by_frequency(records)) {
+        frequency_amplitudes f;
+        f.frequency_hz = group.frequency_hz;
+        f.amplitudes.reserve(group.records.size());
+        f.mountings.reserve(group.records.size());
+        for (const std::size_t k : group.records) {
+            f.amplitudes.push_back(estimate_amplitudes(records.records[k], records.header, estimator));
+            f.mountings.push_back(records.records[k].mount);
+        }
+        out.push_back(std::move(f));
+    }
+    return out;
+}
+
+std::array<bool, 3> noise_weighted_axes(std::span<const record_amplitudes> amplitudes) {
+    std::array<bool, 3> weighted{true, true, true};
+    for (const record_amplitudes& a : amplitudes)
+        for (int i = 0; i < 3; ++i)
+            weighted[i] = weighted[i] && phasor_sigma(a.dut_residual_rms[i], a.dut_samples) > 0;
+    return weighted;
+}
+
 amplitude_estimator estimator_parameter(const parameter_map& params) {
     const std::string name = params.string_or("estimator", "sine-fit");
     if (name == "sine-fit") return amplitude_estimator::sine_fit;

@@ -48,10 +48,7 @@ void estimate_axis_by_axis(std::span<const record_amplitudes> amplitudes,
     for (const record_amplitudes& a : amplitudes) out.phase_determined &= a.synchronized;
 
     // Unit weights for an output axis where some record reports no residual (noise-free data).
-    std::array<bool, 3> weighted{true, true, true};
-    for (const record_amplitudes& a : amplitudes)
-        for (int i = 0; i < 3; ++i)
-            weighted[i] = weighted[i] && phasor_sigma(a.dut_residual_rms[i], a.dut_samples) > 0;
+    const std::array<bool, 3> weighted = noise_weighted_axes(amplitudes);
     const auto weight = [&](const record_amplitudes& a, int i) {
         const double s = phasor_sigma(a.dut_residual_rms[i], a.dut_samples);
         return weighted[i] ? 1 / (s * s) : 1.0;

@@ -7,17 +7,9 @@ std::vector<calibration_point> analyze_axis_by_axis(const record_set& records,
                                                     const parameter_map& params) {
     const amplitude_estimator estimator = estimator_parameter(params);
     std::vector<calibration_point> points;
-    std::vector<record_amplitudes> amplitudes;
-    std::vector<mounting> mountings;
     axis_by_axis_estimate estimate;
-    for (const frequency_group& group : group_by_frequency(records)) {
-        amplitudes.clear();
-        mountings.clear();
-        for (const std::size_t k : group.records) {
-            amplitudes.push_back(estimate_amplitudes(records.records[k], records.header, estimator));
-            mountings.push_back(records.records[k].mount);
-        }
-        estimate_axis_by_axis(amplitudes, mountings, records.header, group.frequency_hz, estimate);
+    for (const frequency_amplitudes& f : amplitudes_by_frequency(records, estimator)) {
+        estimate_axis_by_axis(f.amplitudes, f.mountings, records.header, f.frequency_hz, estimate);
         points.push_back(to_calibration_point(estimate));
     }
     return points;

@@ -174,10 +174,7 @@ void estimate_matrix_lsq(std::span<const record_amplitudes> amplitudes,
 
     // Weights 1/σ² from each record's fit noise; unit weights for an axis where some record
     // reports no residual (noise-free data), since 1/0 would make that record all there is.
-    std::array<bool, 3> weighted{true, true, true};
-    for (const record_amplitudes& a : amplitudes)
-        for (int i = 0; i < 3; ++i)
-            weighted[i] = weighted[i] && phasor_sigma(a.dut_residual_rms[i], a.dut_samples) > 0;
+    const std::array<bool, 3> weighted = noise_weighted_axes(amplitudes);
     const auto ac_weight = [&](const record_amplitudes& a, int i) {
         const double s = phasor_sigma(a.dut_residual_rms[i], a.dut_samples);
         return weighted[i] ? 1 / (s * s) : 1.0;

@@ -9,18 +9,9 @@ std::vector<calibration_point> analyze_matrix_lsq(const record_set& records,
     matrix_lsq_options options;
     options.max_condition = params.number_or("max_condition", options.max_condition);
     std::vector<calibration_point> points;
-    std::vector<record_amplitudes> amplitudes;
-    std::vector<mounting> mountings;
     matrix_lsq_estimate estimate;
-    for (const frequency_group& group : group_by_frequency(records)) {
-        amplitudes.clear();
-        mountings.clear();
-        for (const std::size_t k : group.records) {
-            amplitudes.push_back(estimate_amplitudes(records.records[k], records.header, estimator));
-            mountings.push_back(records.records[k].mount);
-        }
-        estimate_matrix_lsq(amplitudes, mountings, records.header, group.frequency_hz, options,
-                            estimate);
+    for (const frequency_amplitudes& f : amplitudes_by_frequency(records, estimator)) {
+        estimate_matrix_lsq(f.amplitudes, f.mountings, records.header, f.frequency_hz, options, estimate);
         points.push_back(to_calibration_point(estimate));
     }
     return points;

@@ -65,10 +65,7 @@ void estimate_tilted_clamp(std::span<const record_amplitudes> amplitudes,
     out.phase_determined = true;
     for (const record_amplitudes& a : amplitudes) out.phase_determined &= a.synchronized;
 
-    std::array<bool, 3> weighted{true, true, true};
-    for (const record_amplitudes& a : amplitudes)
-        for (int i = 0; i < 3; ++i)
-            weighted[i] = weighted[i] && phasor_sigma(a.dut_residual_rms[i], a.dut_samples) > 0;
+    const std::array<bool, 3> weighted = noise_weighted_axes(amplitudes);
     const auto weight = [&](const record_amplitudes& a, int i) {
         const double s = phasor_sigma(a.dut_residual_rms[i], a.dut_samples);
         return weighted[i] ? 1 / (s * s) : 1.0;
