@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "input/yaml_check.hpp"
 #include "triaxcal/error.hpp"
 
 namespace triaxcal::cli {
@@ -17,31 +18,6 @@ const std::vector<std::string>& arguments::all(const std::string& name) const {
     return it == options.end() ? none : it->second;
 }
 
-namespace {
-std::string closest(const std::string& word, const std::set<std::string>& a, const std::set<std::string>& b) {
-    std::string best;
-    std::size_t best_d = 3;
-    for (const auto* set : {&a, &b})
-        for (const auto& c : *set) {
-            std::vector<std::size_t> row(c.size() + 1);
-            for (std::size_t j = 0; j <= c.size(); ++j) row[j] = j;
-            for (std::size_t i = 1; i <= word.size(); ++i) {
-                std::size_t prev = row[0];
-                row[0] = i;
-                for (std::size_t j = 1; j <= c.size(); ++j) {
-                    const std::size_t cur = row[j];
-                    row[j] = std::min({row[j] + 1, row[j - 1] + 1, prev + (word[i - 1] != c[j - 1])});
-                    prev = cur;
-                }
-            }
-            if (row[c.size()] < best_d) {
-                best_d = row[c.size()];
-                best = c;
-            }
-        }
-    return best;
-}
-}  // namespace
 
 arguments parse_arguments(const std::vector<std::string>& args, const std::set<std::string>& options,
                           const std::set<std::string>& flags) {
@@ -68,7 +44,9 @@ arguments parse_arguments(const std::vector<std::string>& args, const std::set<s
             }
             out.options[name].push_back(value);
         } else {
-            const std::string s = closest(name, options, flags);
+            std::vector<std::string> known(options.begin(), options.end());
+            known.insert(known.end(), flags.begin(), flags.end());
+            const std::string s = yaml_check::closest(name, known);
             throw error("unknown option --" + name + (s.empty() ? "" : "; did you mean --" + s + "?"));
         }
     }

@@ -5,7 +5,7 @@
 
 #include "procedure/loader.hpp"
 #include "procedure/plugin_lookup.hpp"
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 
 namespace triaxcal::procedure {
 

@@ -2,7 +2,7 @@
 // simulated one the truth the simulated bench uses. Checked for consistency as well as types:
 // an AC-coupled sensor has no DC response, an analog output is sampled on the DAQ's clock.
 #include "procedure/loader.hpp"
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 
 namespace triaxcal::procedure {
 

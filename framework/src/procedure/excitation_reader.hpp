@@ -2,7 +2,7 @@
 /// Reading `excitation:` of a procedure: the frequencies (a list or a sweep), the amplitude
 /// (exactly one quantity), settle and acquisition times, repeats and what to do at a limit.
 #include "procedure/model.hpp"
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 
 namespace triaxcal::procedure {
 

@@ -2,7 +2,7 @@
 /// Reading `mountings:` of a procedure and checking them against what the method's manifest
 /// requires (count, motion rank, conditioning, axis alignment, all axes excited).
 #include "procedure/model.hpp"
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 #include "registry/manifest.hpp"
 
 namespace triaxcal::procedure {

@@ -2,7 +2,7 @@
 /// Resolving a plugin id named in an input file, with the diagnostics a user needs to fix it.
 #include <string>
 
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 #include "registry/registry.hpp"
 
 namespace triaxcal::procedure {

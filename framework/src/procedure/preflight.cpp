@@ -5,7 +5,7 @@
 #include <numbers>
 
 #include "procedure/loader.hpp"
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 
 namespace triaxcal::procedure {
 

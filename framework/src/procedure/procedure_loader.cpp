@@ -9,7 +9,7 @@
 #include "procedure/loader.hpp"
 #include "procedure/mounting_reader.hpp"
 #include "procedure/plugin_lookup.hpp"
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 
 namespace triaxcal::procedure {
 

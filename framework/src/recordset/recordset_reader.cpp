@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "procedure/mounting_reader.hpp"
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 #include "recordset/csv.hpp"
 #include "recordset/recordset_io.hpp"
 #include "triaxcal/error.hpp"

@@ -4,6 +4,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "input/yaml_check.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -49,20 +51,6 @@ std::string describe(const YAML::Node& n) {
     return "\"" + n.Scalar() + "\"";
 }
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
 
 /// Report every key of `map` not in `allowed`, suggesting the nearest allowed key.
 void check_keys(reader& r, const YAML::Node& map, std::initializer_list<std::string_view> allowed,
@@ -76,15 +64,9 @@ void check_keys(reader& r, const YAML::Node& map, std::initializer_list<std::str
         }
         seen.push_back(key);
         if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
-        std::string message = "unknown key \"" + key + "\"";
-        std::string best;
-        std::size_t best_distance = 3;  // beyond two edits a guess helps nobody
-        for (const auto candidate : allowed) {
-            const std::size_t d = edit_distance(key, std::string(candidate));
-            if (d < best_distance) best_distance = d, best = candidate;
-        }
-        if (!best.empty()) message += " (did you mean \"" + best + "\"?)";
-        r.fail(kv.first, join_path(path, key), message);
+        r.fail(kv.first, join_path(path, key),
+               "unknown key '" + key + "'" +
+                   yaml_check::did_you_mean(key, std::vector<std::string>(allowed.begin(), allowed.end())));
     }
 }
 

@@ -2,7 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 #include "registry/manifest.hpp"
 
 namespace triaxcal::registry {

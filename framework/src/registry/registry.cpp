@@ -2,6 +2,8 @@
 // a library is called only after its descriptor proves it is the plugin its manifest describes.
 #include "registry/registry.hpp"
 
+#include "input/yaml_check.hpp"
+
 #include <dlfcn.h>
 
 #include <algorithm>
@@ -31,20 +33,6 @@ namespace {
 /// symbolic-link cycles while still following links into the search path.
 constexpr int max_scan_depth = 8;
 
-std::size_t edit_distance(const std::string& a, const std::string& b) {
-    std::vector<std::size_t> row(b.size() + 1);
-    for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= a.size(); ++i) {
-        std::size_t diagonal = row[0];
-        row[0] = i;
-        for (std::size_t j = 1; j <= b.size(); ++j) {
-            const std::size_t above = row[j];
-            row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] != b[j - 1])});
-            diagonal = above;
-        }
-    }
-    return row[b.size()];
-}
 
 /// Every plugin.yaml below `root`, sorted so that discovery order does not depend on the
 /// file system.
@@ -171,15 +159,10 @@ const manifest* plugin_registry::find(const std::string& id, const std::string& 
 }
 
 std::string plugin_registry::suggest(const std::string& id, const std::string& kind) const {
-    std::string best;
-    // Beyond a third of the name (and at least two edits) a suggestion is a guess.
-    std::size_t best_distance = std::max<std::size_t>(2, id.size() / 3) + 1;
-    for (const manifest& m : manifests_) {
-        if (!kind.empty() && m.kind != kind) continue;
-        const std::size_t d = edit_distance(id, m.id);
-        if (d < best_distance) best_distance = d, best = m.id;
-    }
-    return best;
+    std::vector<std::string> ids;
+    for (const manifest& m : manifests_)
+        if (kind.empty() || m.kind == kind) ids.push_back(m.id);
+    return yaml_check::closest(id, ids);
 }
 
 std::shared_ptr<plugin_registry::loaded> plugin_registry::load(const manifest& m) {

@@ -1,5 +1,5 @@
 // The checked YAML reader's building blocks: suggestions, ranges, number formatting.
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 
 #include <gtest/gtest.h>
 

@@ -148,7 +148,7 @@ TEST(parse_manifest, every_problem_in_one_pass_at_its_line_and_column) {
     expect_at("format", 1, 9);
     expect_at("kind", 3, 7);
     expect_at("abi", 5, 6);
-    EXPECT_NE(expect_at("descripton", 7, 1).message.find("did you mean \"description\""),
+    EXPECT_NE(expect_at("descripton", 7, 1).message.find("did you mean 'description'"),
               std::string::npos);
     expect_at("parameters.gain.max", 12, 10);
     expect_at("parameters.mode.default", 16, 14);

@@ -1,4 +1,4 @@
-#include "procedure/yaml_check.hpp"
+#include "input/yaml_check.hpp"
 
 #include <algorithm>
 #include <array>

@@ -1,5 +1,6 @@
 #pragma once
-/// A checked YAML reader shared by the input-file loaders and the plugin-parameter check.
+/// A checked YAML reader shared by everything that reads an input file: the procedure, bench and
+/// DUT loaders, plugin manifests and their parameters, record sets.
 /// Every read reports what is wrong as a diagnostic (file:line:col, dotted path, message) and
 /// carries on, so that one pass over a file finds all of its problems.
 #include <yaml-cpp/yaml.h>
