@@ -11,6 +11,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <thread>
 
@@ -72,9 +73,10 @@ struct process_result {
     std::string out, err;
 };
 
-/// Run triaxcal with the given arguments; if `signal_after` > 0, send `sig` after that long.
+/// Run triaxcal with the given arguments; if `signal_when` is given, send `sig` as soon as it
+/// returns true (polled every 10 ms, for at most 30 s).
 process_result run_triaxcal(const std::vector<std::string>& args, const fs::path& dir, int sig,
-                            std::chrono::milliseconds signal_after) {
+                            const std::function<bool()>& signal_when) {
     std::vector<std::string> argv_s{TRIAXCAL_EXE};
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -89,8 +91,10 @@ process_result run_triaxcal(const std::vector<std::string>& args, const fs::path
     pid_t pid = 0;
     EXPECT_EQ(posix_spawn(&pid, TRIAXCAL_EXE, &fa, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&fa);
-    if (signal_after.count() > 0) {
-        std::this_thread::sleep_for(signal_after);
+    if (signal_when) {
+        const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+        while (!signal_when() && std::chrono::steady_clock::now() < give_up)
+            std::this_thread::sleep_for(std::chrono::milliseconds(10));
         kill(pid, sig);
     }
     int status = 0;
@@ -122,10 +126,15 @@ TEST_P(interrupted, ramps_down_closes_in_reverse_and_keeps_the_records) {
     const fs::path dir = temp_dir(sig == SIGINT ? "sigint" : "sigterm");
     const fs::path proc = write_inputs(dir, "");
     const fs::path out = dir / "run";
-    // Real time: the first record is complete after about 0.2 s ramp + 0.2 s settle + 1 s; the
-    // second not before 2.8 s. The signal at 2.2 s lands in the second point's acquisition.
+    // Real time: the signal goes as soon as the first record is in the index; the next one
+    // needs at least 0.4 s of ramps, 0.2 s settle and 1 s of acquisition, so the signal lands
+    // while the bench is moving, mid-point.
+    const fs::path index = out / "recordset.yaml";
+    const auto first_record_written = [&] {
+        return read_file(index).find("records/0001-") != std::string::npos;
+    };
     const auto r = run_triaxcal({"run", proc.string(), "--yes", "--realtime", "--out", out.string()},
-                                dir, sig, std::chrono::milliseconds(2200));
+                                dir, sig, first_record_written);
     EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
     EXPECT_NE(r.err.find("aborted"), std::string::npos) << r.err;
     expect_safe_state(read_file(out / "journal.log"));
@@ -143,8 +152,7 @@ TEST(instrument_fault, leaves_the_bench_safe_and_the_records_on_disk) {
     // The simulated DAQ fails on its third block (fault injection setting of sim-daq).
     const fs::path proc = write_inputs(dir, ", fail_on_block: 3");
     const fs::path out = dir / "run";
-    const auto r = run_triaxcal({"run", proc.string(), "--yes", "--out", out.string()}, dir, 0,
-                                std::chrono::milliseconds(0));
+    const auto r = run_triaxcal({"run", proc.string(), "--yes", "--out", out.string()}, dir, 0, {});
     EXPECT_EQ(r.exit_code, 4) << r.out << r.err;
     EXPECT_NE(r.err.find("daq"), std::string::npos) << "the failing instrument is named:\n" << r.err;
     expect_safe_state(read_file(out / "journal.log"));
