@@ -59,6 +59,10 @@ endif()
 add_subdirectory(framework)
 add_subdirectory(drivers)
 add_subdirectory(plugins)
+# triaxcal_runtime: the host and every shipped plugin, all a run needs (tools/demo.sh builds it;
+# tests that run procedures depend on it).
+get_property(triaxcal_plugins GLOBAL PROPERTY TRIAXCAL_INSTALLED_PLUGINS)
+add_custom_target(triaxcal_runtime DEPENDS triaxcal ${triaxcal_plugins})
 if(TRIAXCAL_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
