@@ -37,7 +37,7 @@ std::string read_file(const fs::path& p) {
 }
 
 /// A bench like the shipped simulated one but with short ramps, so a real-time run is short.
-fs::path write_inputs(const fs::path& dir, const std::string& daq_extra) {
+fs::path write_inputs(const fs::path& dir, const std::string& daq_extra, double ramp_s = 0.2) {
     const std::string src = TRIAXCAL_SOURCE_DIR;
     std::ofstream(dir / "bench.yaml") <<
         "format: triaxcal-bench/1\n"
@@ -46,7 +46,7 @@ fs::path write_inputs(const fs::path& dir, const std::string& daq_extra) {
         "  exciter:\n"
         "    plugin: sim-exciter\n"
         "    limits: {stroke_m: 0.3, velocity_mps: 0.8, acceleration_mps2: 30, frequency_hz: [0.1, 50]}\n"
-        "    ramp_s: 0.2\n"
+        "    ramp_s: " << ramp_s << "\n"
         "  reference: {plugin: sim-vibrometer}\n"
         "  daq:\n"
         "    plugin: sim-daq\n"
@@ -74,9 +74,9 @@ struct process_result {
 };
 
 /// Run triaxcal with the given arguments; if `signal_when` is given, send `sig` as soon as it
-/// returns true (polled every 10 ms, for at most 30 s).
+/// returns true (polled every 10 ms, for at most 30 s), `times` times.
 process_result run_triaxcal(const std::vector<std::string>& args, const fs::path& dir, int sig,
-                            const std::function<bool()>& signal_when) {
+                            const std::function<bool()>& signal_when, int times = 1) {
     std::vector<std::string> argv_s{TRIAXCAL_EXE};
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -91,7 +91,7 @@ process_result run_triaxcal(const std::vector<std::string>& args, const fs::path
     pid_t pid = 0;
     EXPECT_EQ(posix_spawn(&pid, TRIAXCAL_EXE, &fa, nullptr, argv.data(), environ), 0);
     posix_spawn_file_actions_destroy(&fa);
-    if (signal_when) {
+    for (int i = 0; signal_when && i < times; ++i) {
         const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
         while (!signal_when() && std::chrono::steady_clock::now() < give_up)
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
@@ -146,6 +146,32 @@ TEST_P(interrupted, ramps_down_closes_in_reverse_and_keeps_the_records) {
 }
 
 INSTANTIATE_TEST_SUITE_P(signals, interrupted, ::testing::Values(SIGINT, SIGTERM));
+
+TEST(second_interrupt, during_the_safe_ramp_means_emergency_stop) {
+    const fs::path dir = temp_dir("twice");
+    // A long ramp (1.5 s) so the second signal surely lands while the table ramps down.
+    const fs::path proc = write_inputs(dir, "", 1.5);
+    const fs::path out = dir / "run";
+    const fs::path journal = out / "journal.log";
+    bool first_sent = false;
+    // First SIGINT once a record is on disk, the second once the safe ramp has begun.
+    const auto r = run_triaxcal(
+        {"run", proc.string(), "--yes", "--realtime", "--out", out.string()}, dir, SIGINT, [&] {
+            if (!first_sent) {
+                if (read_file(out / "recordset.yaml").find("records/0001-") == std::string::npos) return false;
+                first_sent = true;
+                return true;
+            }
+            return read_file(journal).find("safe state: ramp down") != std::string::npos;
+        },
+        2);
+    EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+    const std::string j = read_file(journal);
+    EXPECT_NE(j.find("emergency stop"), std::string::npos) << j;
+    EXPECT_EQ(j.find("safe state: at rest"), std::string::npos) << "the ramp was cut short:\n" << j;
+    EXPECT_NE(j.find("close exciter"), std::string::npos) << j;
+    EXPECT_GE(triaxcal::recordset::read(out).records.size(), 1u);
+}
 
 TEST(instrument_fault, leaves_the_bench_safe_and_the_records_on_disk) {
     const fs::path dir = temp_dir("fault");
