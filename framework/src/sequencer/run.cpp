@@ -121,6 +121,11 @@ run_outcome execute_run(registry::plugin_registry& plugins, const run_inputs& in
         outcome.message = s.out_dir.string() + " already holds a record set; choose another --out";
         return outcome;
     }
+    // Reports are made first: a report plugin that cannot load stops the run before anything,
+    // even the output directory, exists.
+    report_set reports{{}, err};
+    for (const auto& r : in.proc.reports)
+        reports.items.emplace_back(r.format, plugins.make_report(r.format, r.settings));
     fs::create_directories(s.out_dir);
     journal log((s.out_dir / "journal.log").string());
     console_host host(s.console, operator_in, out, err);
@@ -136,8 +141,6 @@ run_outcome execute_run(registry::plugin_registry& plugins, const run_inputs& in
     info.started_utc = utc_now_iso();
     info.triaxcal_version = TRIAXCAL_VERSION;
 
-    report_set reports{{}, err};
-    for (const auto& r : in.proc.reports) reports.items.emplace_back(r.format, plugins.make_report(r.format, r.settings));
     reports.each([&](report& r) { r.on_run_start(info); });
 
     const auto& steps = in.steps.steps;
