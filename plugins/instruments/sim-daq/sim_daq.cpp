@@ -36,7 +36,7 @@ void sim_daq::open() {
 }
 
 void sim_daq::close() noexcept {
-    armed_ = false;
+    window_.disarm();
     if (!open_) return;
     world_->detach_daq();
     open_ = false;
@@ -44,27 +44,15 @@ void sim_daq::close() noexcept {
 
 void sim_daq::arm(double duration_s) {
     if (!open_) throw instrument_error(role_, "arm() before open()");
-    if (!(duration_s > 0) || !std::isfinite(duration_s))
-        throw instrument_error(role_, "acquisition duration must be positive, got " +
-                                          std::to_string(duration_s) + " s");
-    t0_ = host_->now();
-    duration_s_ = duration_s;
-    armed_ = true;
+    window_.arm(role_, host_->now(), duration_s);
 }
 
 daq_block sim_daq::fetch() {
-    if (!armed_) throw instrument_error(role_, "fetch() without arm()");
-    const double end = t0_ + duration_s_;
-    const double now = host_->now();
-    if (now < end - 1e-9 * std::max(1.0, std::abs(end)))
-        throw instrument_error(role_, "fetch() at t = " + std::to_string(now) +
-                                          " s, before the acquisition ends at " +
-                                          std::to_string(end) + " s");
-    armed_ = false;
+    window_.take(role_, host_->now());
     if (fail_on_block_ > 0 && ++blocks_ == fail_on_block_)
         throw instrument_error(role_, "simulated FIFO overrun on block " + std::to_string(blocks_) +
                                           " (fault injected by fail_on_block)");
-    sim::reference_acquisition r = world_->acquire_reference(t0_, duration_s_, role_);
+    sim::reference_acquisition r = world_->acquire_reference(window_.t0(), window_.duration_s(), role_);
     if (r.clipped > 0)
         host_->log_warning(role_ + ": " + std::to_string(r.clipped) + " of " +
                            std::to_string(r.block.t.size()) +

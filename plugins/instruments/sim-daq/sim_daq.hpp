@@ -6,6 +6,7 @@
 #include <string>
 
 #include "triaxcal/instrument.hpp"
+#include "triaxcal/sim/acquisition_window.hpp"
 #include "triaxcal/sim/world.hpp"
 
 namespace triaxcal::instruments {
@@ -35,9 +36,7 @@ private:
     sim::daq_settings settings_;
     std::shared_ptr<sim::world> world_;
     bool open_ = false;
-    bool armed_ = false;
-    double t0_ = 0;
-    double duration_s_ = 0;
+    sim::acquisition_window window_;
     long fail_on_block_ = 0;  ///< fault injection: the n-th fetch fails (0 = never)
     long blocks_ = 0;
 };

@@ -37,30 +37,18 @@ void sim_dut::open() {
 }
 
 void sim_dut::close() noexcept {
-    armed_ = false;
+    window_.disarm();
     model_.reset();
 }
 
 void sim_dut::arm(double duration_s) {
     if (!model_) throw instrument_error(role_, "arm() before open()");
-    if (!(duration_s > 0) || !std::isfinite(duration_s))
-        throw instrument_error(role_, "acquisition duration must be positive, got " +
-                                          std::to_string(duration_s) + " s");
-    t0_ = host_->now();
-    duration_s_ = duration_s;
-    armed_ = true;
+    window_.arm(role_, host_->now(), duration_s);
 }
 
 dut_block sim_dut::fetch() {
-    if (!armed_) throw instrument_error(role_, "fetch() without arm()");
-    const double end = t0_ + duration_s_;
-    const double now = host_->now();
-    if (now < end - 1e-9 * std::max(1.0, std::abs(end)))
-        throw instrument_error(role_, "fetch() at t = " + std::to_string(now) +
-                                          " s, before the acquisition ends at " +
-                                          std::to_string(end) + " s");
-    armed_ = false;
-    sim::dut_acquisition a = model_->acquire(*world_, t0_, duration_s_);
+    window_.take(role_, host_->now());
+    sim::dut_acquisition a = model_->acquire(*world_, window_.t0(), window_.duration_s());
     if (a.clipped > 0)
         host_->log_warning(role_ + ": " + std::to_string(a.clipped) +
                            " DUT values clipped at the DAQ's input range");

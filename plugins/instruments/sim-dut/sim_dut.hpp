@@ -8,6 +8,7 @@
 
 #include "triaxcal/instrument.hpp"
 #include "triaxcal/sim/dut_model.hpp"
+#include "triaxcal/sim/acquisition_window.hpp"
 #include "triaxcal/sim/world.hpp"
 
 namespace triaxcal::instruments {
@@ -36,9 +37,7 @@ private:
     std::uint64_t seed_;
     std::shared_ptr<sim::world> world_;
     std::optional<sim::dut_model> model_;
-    bool armed_ = false;
-    double t0_ = 0;
-    double duration_s_ = 0;
+    sim::acquisition_window window_;
 };
 
 }  // namespace triaxcal::instruments
