@@ -1,0 +1,107 @@
+// Input-quantity conversions, normal and Student-t quantiles, Welch–Satterthwaite and the
+// JCGM 101 numerical tolerance. Closed forms are checked to 1e-12; published table values to
+// half a unit of their last printed digit.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <vector>
+
+#include "triaxcal/error.hpp"
+#include "triaxcal/uncertainty.hpp"
+
+namespace unc = triaxcal::uncertainty;
+
+TEST(UncertaintyInputs, HalfWidthDivisorsGiveTheStandardDeviationOfEachShape) {
+    // Variance a²/3 (rectangular), a²/6 (triangular), a²/2 (arcsine): exact closed forms.
+    EXPECT_NEAR(unc::from_half_width("r", 0, 1.5, unc::distribution::rectangular).standard_uncertainty,
+                1.5 / std::sqrt(3.0), 1e-15);
+    EXPECT_NEAR(unc::from_half_width("t", 0, 1.5, unc::distribution::triangular).standard_uncertainty,
+                1.5 / std::sqrt(6.0), 1e-15);
+    EXPECT_NEAR(unc::from_half_width("a", 0, 1.5, unc::distribution::arcsine).standard_uncertainty,
+                1.5 / std::sqrt(2.0), 1e-15);
+    EXPECT_THROW(unc::from_half_width("n", 0, 1, unc::distribution::normal), triaxcal::analysis_error);
+    EXPECT_THROW(unc::half_width_divisor(unc::distribution::student_t), triaxcal::analysis_error);
+}
+
+TEST(UncertaintyInputs, RelativeRangeReproducesTable1Rows) {
+    // Table 1: range 0.15 % / √3 → 0.087 %, 0.060 % → 0.035 %, offset range 1 % → 0.58 %
+    // (two significant digits, so checked to half a unit of the second digit).
+    const double d = std::sqrt(3.0);
+    const auto transverse = unc::from_relative_range("bench transverse", 2.0, 0.0015, d);
+    EXPECT_NEAR(transverse.standard_uncertainty / 2.0, 0.00087, 0.000005);
+    EXPECT_NEAR(transverse.standard_uncertainty, 2.0 * 0.0015 / d, 1e-15);
+    EXPECT_DOUBLE_EQ(transverse.divisor, d);
+    EXPECT_NEAR(unc::from_relative_range("conditioner", 1, 0.00060, d).standard_uncertainty, 0.00035, 0.000005);
+    EXPECT_NEAR(unc::from_relative_range("offset", -1, 0.01, d).standard_uncertainty, 0.0058, 0.00005);
+    EXPECT_THROW(unc::from_relative_range("zero", 0, 0.01, d), triaxcal::analysis_error);
+}
+
+TEST(UncertaintyInputs, ExpandedAndTypeA) {
+    EXPECT_NEAR(unc::from_expanded("U", 1, 0.1, 2).standard_uncertainty, 0.05, 1e-16);
+    // Observations 1..5: mean 3, s² = 2.5, u = √(2.5/5), ν = 4, sampled as Student-t.
+    const std::vector<double> obs{1, 2, 3, 4, 5};
+    const unc::input_quantity q = unc::type_a("rep", obs);
+    EXPECT_NEAR(q.estimate, 3, 1e-15);
+    EXPECT_NEAR(q.standard_uncertainty, std::sqrt(0.5), 1e-15);
+    EXPECT_EQ(q.dof, 4);
+    EXPECT_EQ(q.shape, unc::distribution::student_t);
+    EXPECT_THROW(unc::type_a("one", std::vector<double>{1.0}), triaxcal::analysis_error);
+}
+
+TEST(UncertaintyStatistics, NormalQuantileToDoublePrecision) {
+    // Reference values of Φ⁻¹ to 16 digits; the Halley refinement brings them to ~1e-15.
+    EXPECT_NEAR(unc::normal_quantile(0.975), 1.959963984540054, 1e-14);
+    EXPECT_NEAR(unc::normal_quantile(0.99), 2.326347874040841, 1e-14);
+    EXPECT_NEAR(unc::normal_quantile(0.5), 0.0, 1e-15);
+    EXPECT_NEAR(unc::normal_quantile(1e-10), -6.361340902404056, 1e-12);
+}
+
+TEST(UncertaintyStatistics, StudentQuantileAgainstClosedFormsAndTables) {
+    // ν = 1 (Cauchy): t = tan(π(p − ½)); ν = 2: t = (2p − 1)/√(2p(1 − p)). Exact.
+    for (const double p : {0.6, 0.9, 0.975, 0.99865}) {
+        EXPECT_NEAR(unc::student_t_quantile(p, 1), std::tan(std::numbers::pi * (p - 0.5)),
+                    1e-11 * std::tan(std::numbers::pi * (p - 0.5)));
+        const double t2 = (2 * p - 1) / std::sqrt(2 * p * (1 - p));
+        EXPECT_NEAR(unc::student_t_quantile(p, 2), t2, 1e-12 * t2);
+    }
+    // Tabulated quantiles to the printed digits.
+    EXPECT_NEAR(unc::student_t_quantile(0.975, 10), 2.228139, 5e-7);
+    EXPECT_NEAR(unc::student_t_quantile(0.995, 5), 4.032143, 5e-7);
+    EXPECT_NEAR(unc::student_t_quantile(0.975, 30), 2.042272, 5e-7);
+    EXPECT_NEAR(unc::student_t_quantile(0.025, 10), -2.228139, 5e-7);
+    EXPECT_NEAR(unc::student_t_cdf(2.228138852, 10), 0.975, 1e-9);
+    // GUM Table G.2 at p = 95.45 %: ν = 1 → 13.97, 2 → 4.53, 10 → 2.28, 20 → 2.13, ∞ → 2.00.
+    EXPECT_NEAR(unc::coverage_factor(0.9545, 1), 13.97, 0.005);
+    EXPECT_NEAR(unc::coverage_factor(0.9545, 2), 4.53, 0.005);
+    EXPECT_NEAR(unc::coverage_factor(0.9545, 10), 2.28, 0.005);
+    EXPECT_NEAR(unc::coverage_factor(0.9545, 20), 2.13, 0.005);
+    EXPECT_NEAR(unc::coverage_factor(0.9545, unc::infinite_dof), 2.000, 0.0005);
+    // A non-integer ν lies strictly between its neighbours.
+    const double k = unc::coverage_factor(0.95, 10.5);
+    EXPECT_LT(k, unc::coverage_factor(0.95, 10));
+    EXPECT_GT(k, unc::coverage_factor(0.95, 11));
+    EXPECT_THROW(unc::student_t_quantile(1.0, 3), triaxcal::analysis_error);
+}
+
+TEST(UncertaintyStatistics, WelchSatterthwaiteGumG4Style) {
+    // GUM G.4-style: relative contributions 0.25 %, 0.57 %, 0.82 % with ν = 10, 5, 15;
+    // u_c = √(Σ u²) and ν_eff = u_c⁴ / Σ u⁴/ν = 21.748 (worked by hand).
+    const std::vector<double> c{0.25, 0.57, 0.82};
+    const std::vector<double> nu{10, 5, 15};
+    const double uc = std::sqrt(0.25 * 0.25 + 0.57 * 0.57 + 0.82 * 0.82);
+    EXPECT_NEAR(unc::welch_satterthwaite(uc, c, nu), 21.748, 0.0005);
+    // Infinite-dof contributions do not count; all infinite gives infinity.
+    const std::vector<double> inf{unc::infinite_dof, 5, unc::infinite_dof};
+    EXPECT_NEAR(unc::welch_satterthwaite(0.57, c, inf), 5.0, 1e-12);
+    EXPECT_TRUE(std::isinf(unc::welch_satterthwaite(1, c, std::vector<double>(3, unc::infinite_dof))));
+}
+
+TEST(UncertaintyStatistics, NumericalToleranceJcgm101_7_9_2) {
+    // JCGM 101 §7.9.2 examples: u = 0.0539 at 2 digits → 54·10⁻³, δ = 0.0005; u = 2 → 20·10⁻¹,
+    // δ = 0.05; u = 0.0754 at 3 digits → 754·10⁻⁴, δ = 0.00005; 0.0996 rounds to 10·10⁻², δ = 0.005.
+    EXPECT_NEAR(unc::numerical_tolerance(0.0539, 2), 0.0005, 1e-15);
+    EXPECT_NEAR(unc::numerical_tolerance(2.0, 2), 0.05, 1e-15);
+    EXPECT_NEAR(unc::numerical_tolerance(0.0754, 3), 0.00005, 1e-16);
+    EXPECT_NEAR(unc::numerical_tolerance(0.0996, 2), 0.005, 1e-15);
+}
