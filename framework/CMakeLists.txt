@@ -20,12 +20,12 @@ install(DIRECTORY include/triaxcal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # triaxcal_host: everything the host program does (registry, loaders, sequencer, record sets,
 # commands). Not part of the SDK; static, linked into the triaxcal executable and the tests.
 file(GLOB host_sources CONFIGURE_DEPENDS
-  src/input/*.cpp src/registry/*.cpp src/procedure/*.cpp src/sequencer/*.cpp src/recordset/*.cpp src/cli/*.cpp)
+  src/input/*.cpp src/registry/*.cpp src/procedure/*.cpp src/sequencer/*.cpp src/recordset/*.cpp src/cli/*.cpp src/lua/*.cpp)
 list(FILTER host_sources EXCLUDE REGEX ".*/cli/main\\.cpp$")
 add_library(triaxcal_host STATIC ${host_sources})
 target_include_directories(triaxcal_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(triaxcal_host PUBLIC triaxcal_sdk yaml-cpp nlohmann_json::nlohmann_json
-  Threads::Threads ${CMAKE_DL_LIBS} PRIVATE Eigen3::Eigen)
+  Threads::Threads ${CMAKE_DL_LIBS} PRIVATE Eigen3::Eigen PkgConfig::LUA)
 target_compile_definitions(triaxcal_host PUBLIC
   TRIAXCAL_VERSION="${PROJECT_VERSION}"
   TRIAXCAL_PLUGIN_SUBDIR="${TRIAXCAL_PLUGIN_SUBDIR}"
