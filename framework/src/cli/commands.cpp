@@ -92,6 +92,7 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
         s.console.assume_yes = a.flag("yes");
         s.console.realtime = a.flag("realtime");
         s.console.quiet = a.flag("quiet");
+        if (&in == &std::cin) s.console.input_fd = 0;
         out << "triaxcal " << TRIAXCAL_VERSION << ": " << inputs.proc.name << "\n  method "
             << inputs.proc.method << ", bench " << inputs.bench.id << ", DUT " << inputs.dut.id
             << ", seed " << s.seed << "\n  " << inputs.steps.steps.size() << " steps, "

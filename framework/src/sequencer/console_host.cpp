@@ -1,5 +1,8 @@
 #include "sequencer/console_host.hpp"
 
+#include <poll.h>
+#include <signal.h>
+
 #include <csignal>
 #include <istream>
 #include <ostream>
@@ -15,21 +18,26 @@ std::atomic<bool>& interrupt_flag() {
 }
 
 namespace {
-using handler_t = void (*)(int);
-handler_t previous_int = SIG_DFL;
-handler_t previous_term = SIG_DFL;
+struct sigaction previous_int {};
+struct sigaction previous_term {};
 extern "C" void on_signal(int) { interrupt_flag().store(true); }
 }  // namespace
 
 signal_guard::signal_guard() {
     interrupt_flag().store(false);
-    previous_int = std::signal(SIGINT, on_signal);
-    previous_term = std::signal(SIGTERM, on_signal);
+    // No SA_RESTART: a blocking read of the operator's answer must return (EINTR) so that
+    // Ctrl-C at a mounting prompt aborts the run instead of waiting for Enter.
+    struct sigaction action {};
+    action.sa_handler = on_signal;
+    sigemptyset(&action.sa_mask);
+    action.sa_flags = 0;
+    sigaction(SIGINT, &action, &previous_int);
+    sigaction(SIGTERM, &action, &previous_term);
 }
 
 signal_guard::~signal_guard() {
-    std::signal(SIGINT, previous_int);
-    std::signal(SIGTERM, previous_term);
+    sigaction(SIGINT, &previous_int, nullptr);
+    sigaction(SIGTERM, &previous_term, nullptr);
 }
 
 console_host::console_host(console_options o, std::istream& in, std::ostream& out,
@@ -67,8 +75,18 @@ void console_host::prompt(const std::string& text) {
         return;
     }
     out_ << "    press Enter when done, or type 'abort': " << std::flush;
+    // Wait for the answer in short slices so an interrupt is noticed while the operator works.
+    while (options_.input_fd >= 0) {
+        pollfd p{options_.input_fd, POLLIN, 0};
+        const int ready = ::poll(&p, 1, 50);
+        check_interrupt();
+        if (ready > 0) break;
+    }
     std::string line;
-    if (!std::getline(in_, line)) throw aborted("no operator answer (end of input) at: " + text);
+    if (!std::getline(in_, line)) {
+        check_interrupt();  // Ctrl-C at the prompt interrupts the read
+        throw aborted("no operator answer (end of input) at: " + text);
+    }
     check_interrupt();
     if (line == "abort" || line == "a" || line == "q") throw aborted("operator aborted at: " + text);
 }

@@ -26,6 +26,9 @@ struct console_options {
     bool realtime = false;    ///< wait in wall-clock time
     bool assume_yes = false;  ///< answer prompts at once (unattended runs)
     bool quiet = false;       ///< no info lines
+    /// When the operator's input stream is a terminal or pipe (std::cin: 0), its descriptor, so
+    /// a prompt can wait on it and still notice Ctrl-C (std::cin's reads restart on EINTR).
+    int input_fd = -1;
 };
 
 class console_host final : public host_services {

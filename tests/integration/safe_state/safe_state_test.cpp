@@ -76,7 +76,8 @@ struct process_result {
 /// Run triaxcal with the given arguments; if `signal_when` is given, send `sig` as soon as it
 /// returns true (polled every 10 ms, for at most 30 s), `times` times.
 process_result run_triaxcal(const std::vector<std::string>& args, const fs::path& dir, int sig,
-                            const std::function<bool()>& signal_when, int times = 1) {
+                            const std::function<bool()>& signal_when, int times = 1,
+                            bool operator_silent = false) {
     std::vector<std::string> argv_s{TRIAXCAL_EXE};
     argv_s.insert(argv_s.end(), args.begin(), args.end());
     std::vector<char*> argv;
@@ -85,7 +86,15 @@ process_result run_triaxcal(const std::vector<std::string>& args, const fs::path
     posix_spawn_file_actions_t fa;
     posix_spawn_file_actions_init(&fa);
     const std::string out = (dir / "stdout.txt").string(), err = (dir / "stderr.txt").string();
-    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    // A silent operator: standard input stays open with nothing to read, so a prompt blocks.
+    int operator_pipe[2] = {-1, -1};
+    if (operator_silent) {
+        EXPECT_EQ(pipe(operator_pipe), 0);
+        posix_spawn_file_actions_adddup2(&fa, operator_pipe[0], 0);
+        posix_spawn_file_actions_addclose(&fa, operator_pipe[1]);
+    } else {
+        posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    }
     posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     pid_t pid = 0;
@@ -97,8 +106,21 @@ process_result run_triaxcal(const std::vector<std::string>& args, const fs::path
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
         kill(pid, sig);
     }
+    // The process must end by itself; after 60 s it is killed (and the test fails on its code).
     int status = 0;
-    waitpid(pid, &status, 0);
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (operator_silent) {
+        close(operator_pipe[0]);
+        close(operator_pipe[1]);
+    }
     process_result r;
     r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
     r.out = read_file(out);
@@ -171,6 +193,22 @@ TEST(second_interrupt, during_the_safe_ramp_means_emergency_stop) {
     EXPECT_EQ(j.find("safe state: at rest"), std::string::npos) << "the ramp was cut short:\n" << j;
     EXPECT_NE(j.find("close exciter"), std::string::npos) << j;
     EXPECT_GE(triaxcal::recordset::read(out).records.size(), 1u);
+}
+
+TEST(interrupt_at_a_prompt, aborts_without_waiting_for_the_operator) {
+    const fs::path dir = temp_dir("prompt");
+    const fs::path proc = write_inputs(dir, "");
+    const fs::path out = dir / "run";
+    // No --yes: the run stops at the first mounting prompt; Ctrl-C there must abort at once.
+    const auto r = run_triaxcal({"run", proc.string(), "--out", out.string()}, dir, SIGINT,
+                                [&] { return read_file(dir / "stdout.txt").find(">>> ") != std::string::npos; },
+                                1, true);
+    EXPECT_EQ(r.exit_code, 3) << r.out << r.err;
+    EXPECT_NE(r.err.find("interrupted"), std::string::npos) << r.err;
+    const std::string j = read_file(out / "journal.log");
+    EXPECT_EQ(j.find(" Hz at "), std::string::npos) << "nothing moved:\n" << j;
+    EXPECT_NE(j.find("close exciter"), std::string::npos) << j;
+    EXPECT_EQ(triaxcal::recordset::read(out).records.size(), 0u);
 }
 
 TEST(instrument_fault, leaves_the_bench_safe_and_the_records_on_disk) {
