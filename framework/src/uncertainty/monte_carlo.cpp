@@ -250,6 +250,21 @@ double deviation_of_average(const std::vector<batch>& batches, std::size_t j, st
     return deviation_of(v, mean_of(v)) / std::sqrt(static_cast<double>(v.size()));
 }
 
+/// Standard deviation of all h·M values of output j, pooled from the batch means and deviations
+/// (equal batch sizes): Σ[(M − 1)s_b² + M(ȳ_b − ȳ)²] / (hM − 1).
+double pooled_deviation(const std::vector<batch>& batches, std::size_t j, std::size_t size) {
+    double mean = 0;
+    for (const batch& b : batches) mean += b.summary[j][0];
+    mean /= static_cast<double>(batches.size());
+    const double m = static_cast<double>(size);
+    double ss = 0;
+    for (const batch& b : batches) {
+        const double dm = b.summary[j][0] - mean;
+        ss += (m - 1) * b.summary[j][1] * b.summary[j][1] + m * dm * dm;
+    }
+    return std::sqrt(ss / (m * static_cast<double>(batches.size()) - 1));
+}
+
 }  // namespace
 
 monte_carlo_result monte_carlo(const measurement_model& model, std::span<const input_quantity> inputs,
@@ -282,10 +297,7 @@ monte_carlo_result monte_carlo(const measurement_model& model, std::span<const i
                 if (batches.size() < 2) continue;
                 bool stable = true;
                 for (std::size_t j = 0; j < m && stable; ++j) {
-                    std::vector<double> all;
-                    for (const batch& bb : batches)
-                        all.insert(all.end(), bb.values.begin() + j * size, bb.values.begin() + (j + 1) * size);
-                    const double u = deviation_of(all, mean_of(all));
+                    const double u = pooled_deviation(batches, j, size);
                     const double delta = u > 0 ? numerical_tolerance(u, o.significant_digits) : 0;
                     for (std::size_t stat = 0; stat < 4; ++stat)
                         stable = stable && 2 * deviation_of_average(batches, j, stat) <= delta;
