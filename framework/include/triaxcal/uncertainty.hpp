@@ -298,6 +298,7 @@ struct monte_carlo_output {
 struct monte_carlo_result {
     std::vector<monte_carlo_output> outputs;
     square_matrix covariance;   ///< of the outputs, from the model values
+    square_matrix correlation;  ///< output correlation coefficients from that covariance
     std::size_t trials = 0;     ///< total M (h batches × batch size when adaptive)
     std::size_t batches = 0;
     bool converged = true;      ///< adaptive: tolerance reached before max_trials

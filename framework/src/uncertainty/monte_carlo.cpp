@@ -326,6 +326,12 @@ monte_carlo_result monte_carlo(const measurement_model& model, std::span<const i
             for (std::size_t t = 0; t < result.trials; ++t) s2 += (values[a][t] - means[a]) * (values[b][t] - means[b]);
             result.covariance.set_symmetric(a, b, s2 / static_cast<double>(result.trials - 1));
         }
+    result.correlation = square_matrix(m);
+    for (std::size_t a = 0; a < m; ++a)
+        for (std::size_t b = 0; b < m; ++b) {
+            const double den = std::sqrt(result.covariance(a, a) * result.covariance(b, b));
+            result.correlation(a, b) = den > 0 ? result.covariance(a, b) / den : (a == b ? 1.0 : 0.0);
+        }
     for (std::size_t j = 0; j < m; ++j) {
         monte_carlo_output out;
         out.name = model.output_names()[j];

@@ -50,25 +50,45 @@ double beta_continued_fraction(double a, double b, double x) {
     return h;
 }
 
-/// Regularized incomplete beta I_x(a, b).
-double incomplete_beta(double a, double b, double x) {
+/// ln Γ(a + ½) − ln Γ(a). For large a the two lgamma values are ~a·ln a and their difference
+/// would lose its digits, so it is taken from the difference of the Stirling series instead.
+double log_gamma_ratio_half(double a) {
+    if (a < 20) return std::lgamma(a + 0.5) - std::lgamma(a);
+    const auto series = [](double z) {
+        const double z2 = z * z;
+        return 1 / (12 * z) - 1 / (360 * z * z2) + 1 / (1260 * z * z2 * z2);
+    };
+    return a * std::log1p(0.5 / a) + 0.5 * std::log(a) - 0.5 + series(a + 0.5) - series(a);
+}
+
+/// ln Γ(a + b) − ln Γ(a) − ln Γ(b), accurate for the t-distribution's large a with b = ½.
+double log_beta_front(double a, double b) {
+    if (b == 0.5) return log_gamma_ratio_half(a) - std::lgamma(0.5);
+    if (a == 0.5) return log_gamma_ratio_half(b) - std::lgamma(0.5);
+    return std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b);
+}
+
+/// Regularized incomplete beta I_x(a, b), given x and y = 1 − x each to full relative
+/// precision (near x = 1 the logarithm of x is taken from y: for large a, a·ln x would
+/// otherwise carry the rounding of x multiplied by a).
+double incomplete_beta(double a, double b, double x, double y) {
     if (x <= 0) return 0;
-    if (x >= 1) return 1;
-    const double log_front = std::lgamma(a + b) - std::lgamma(a) - std::lgamma(b) +
-                             a * std::log(x) + b * std::log1p(-x);
-    const double front = std::exp(log_front);
+    if (y <= 0) return 1;
+    const double log_x = x > 0.5 ? std::log1p(-y) : std::log(x);
+    const double log_y = y > 0.5 ? std::log1p(-x) : std::log(y);
+    const double front = std::exp(log_beta_front(a, b) + a * log_x + b * log_y);
     if (x < (a + 1) / (a + b + 2)) return front * beta_continued_fraction(a, b, x) / a;
-    return 1 - front * beta_continued_fraction(b, a, 1 - x) / b;
+    return 1 - front * beta_continued_fraction(b, a, y) / b;
 }
 
 /// Upper tail P(T > t) of Student-t for t >= 0, accurate far into the tail.
 double student_t_upper_tail(double t, double dof) {
-    return 0.5 * incomplete_beta(dof / 2, 0.5, dof / (dof + t * t));
+    const double t2 = t * t;
+    return 0.5 * incomplete_beta(dof / 2, 0.5, dof / (dof + t2), t2 / (dof + t2));
 }
 
 double student_t_pdf(double t, double dof) {
-    const double log_c = std::lgamma((dof + 1) / 2) - std::lgamma(dof / 2) -
-                         0.5 * std::log(dof * std::numbers::pi);
+    const double log_c = log_gamma_ratio_half(dof / 2) - 0.5 * std::log(dof * std::numbers::pi);
     return std::exp(log_c - (dof + 1) / 2 * std::log1p(t * t / dof));
 }
 

@@ -166,9 +166,9 @@ TEST(UncertaintyMonteCarlo, CorrelatedNormalsFollowTheirCorrelationMatrix) {
     const auto mc = unc::monte_carlo(model, in, r, {.trials = 1'000'000, .seed = 42});
     EXPECT_NEAR(mc.outputs[0].standard_uncertainty, 0.0699787, 0.0699787 * 0.004);
     EXPECT_NEAR(mc.outputs[1].standard_uncertainty, 0.295717, 0.295717 * 0.004);
-    const auto corr = [&](std::size_t a, std::size_t b) {
-        return mc.covariance(a, b) / std::sqrt(mc.covariance(a, a) * mc.covariance(b, b));
-    };
+    const auto corr = [&](std::size_t a, std::size_t b) { return mc.correlation(a, b); };
+    EXPECT_NEAR(mc.correlation(1, 0), mc.correlation(0, 1), 1e-15);
+    EXPECT_NEAR(mc.correlation(2, 2), 1.0, 1e-15);
     EXPECT_NEAR(corr(0, 1), -0.591485, 0.004);
     EXPECT_NEAR(corr(1, 2), 0.992797, 0.004);
     EXPECT_NEAR(corr(0, 2), -0.490624, 0.004);

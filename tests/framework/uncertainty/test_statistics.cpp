@@ -82,6 +82,14 @@ TEST(UncertaintyStatistics, StudentQuantileAgainstClosedFormsAndTables) {
     EXPECT_LT(k, unc::coverage_factor(0.95, 10));
     EXPECT_GT(k, unc::coverage_factor(0.95, 11));
     EXPECT_THROW(unc::student_t_quantile(1.0, 3), triaxcal::analysis_error);
+    // Round trip through the CDF for non-integer, small and large ν (the inversion's own
+    // tolerance is 1e-15 relative in t); large ν approaches the normal quantile as 1/ν.
+    for (const double nu : {0.5, 3.7, 1e3, 1e8})
+        for (const double p : {0.6, 0.9545, 0.999}) {
+            const double t = unc::student_t_quantile(p, nu);
+            EXPECT_NEAR(unc::student_t_cdf(t, nu), p, 1e-12) << nu << " " << p;
+        }
+    EXPECT_NEAR(unc::student_t_quantile(0.975, 1e8), 1.959963984540054, 1e-7);
 }
 
 TEST(UncertaintyStatistics, WelchSatterthwaiteGumG4Style) {
