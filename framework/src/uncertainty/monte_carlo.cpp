@@ -159,13 +159,13 @@ std::size_t interval_count(std::size_t m, double p) {
                                                         : static_cast<std::size_t>(std::floor(pm + 0.5));
     return std::min(q, m - 1);
 }
-coverage_interval symmetric_interval(const std::vector<double>& sorted, double p) {
+coverage_interval symmetric_interval(std::span<const double> sorted, double p) {
     const std::size_t m = sorted.size();
     const std::size_t q = interval_count(m, p);
     const std::size_t r = (m - q + 1) / 2;  // ⌈(M − q)/2⌉, 1-based
     return {sorted[r - 1], sorted[r - 1 + q]};
 }
-coverage_interval shortest_interval(const std::vector<double>& sorted, double p) {
+coverage_interval shortest_interval(std::span<const double> sorted, double p) {
     const std::size_t m = sorted.size();
     const std::size_t q = interval_count(m, p);
     std::size_t best = 0;
@@ -189,6 +189,7 @@ double deviation_of(std::span<const double> v, double mean) {
 /// estimate, standard uncertainty and symmetric interval endpoints (the §7.9 statistics).
 struct batch {
     std::vector<double> values;
+    std::vector<double> sorted;  ///< same layout, each output's segment in ascending order
     std::vector<std::array<double, 4>> summary;
 };
 
@@ -204,12 +205,13 @@ batch run_batch(const measurement_model& model, const sampler& s, std::uint64_t 
         model.evaluate(x, y);
         for (std::size_t j = 0; j < m; ++j) b.values[j * size + t] = y[j];
     }
+    b.sorted = b.values;
     for (std::size_t j = 0; j < m; ++j) {
         const std::span<const double> v(b.values.data() + j * size, size);
-        std::vector<double> sorted(v.begin(), v.end());
-        std::sort(sorted.begin(), sorted.end());
+        const auto first = b.sorted.begin() + static_cast<std::ptrdiff_t>(j * size);
+        std::sort(first, first + static_cast<std::ptrdiff_t>(size));
         const double mean = mean_of(v);
-        const coverage_interval ci = symmetric_interval(sorted, p);
+        const coverage_interval ci = symmetric_interval(std::span<const double>(&*first, size), p);
         b.summary.push_back({mean, deviation_of(v, mean), ci.low, ci.high});
     }
     return b;
@@ -248,6 +250,31 @@ double deviation_of_average(const std::vector<batch>& batches, std::size_t j, st
     std::vector<double> v;
     for (const batch& b : batches) v.push_back(b.summary[j][stat]);
     return deviation_of(v, mean_of(v)) / std::sqrt(static_cast<double>(v.size()));
+}
+
+/// All values of output j in ascending order: the batches' sorted runs, merged pairwise
+/// (log₂ h passes instead of sorting h·M values again).
+std::vector<double> merged_sorted(const std::vector<batch>& batches, std::size_t j, std::size_t m) {
+    std::vector<double> all;
+    std::vector<std::size_t> bounds{0};
+    for (const batch& b : batches) {
+        const std::size_t bs = b.sorted.size() / m;
+        all.insert(all.end(), b.sorted.begin() + static_cast<std::ptrdiff_t>(j * bs),
+                   b.sorted.begin() + static_cast<std::ptrdiff_t>((j + 1) * bs));
+        bounds.push_back(all.size());
+    }
+    while (bounds.size() > 2) {
+        std::vector<std::size_t> next{0};
+        for (std::size_t k = 0; k + 2 < bounds.size(); k += 2) {
+            std::inplace_merge(all.begin() + static_cast<std::ptrdiff_t>(bounds[k]),
+                               all.begin() + static_cast<std::ptrdiff_t>(bounds[k + 1]),
+                               all.begin() + static_cast<std::ptrdiff_t>(bounds[k + 2]));
+            next.push_back(bounds[k + 2]);
+        }
+        if (next.back() != bounds.back()) next.push_back(bounds.back());
+        bounds = std::move(next);
+    }
+    return all;
 }
 
 /// Standard deviation of all h·M values of output j, pooled from the batch means and deviations
@@ -308,23 +335,28 @@ monte_carlo_result monte_carlo(const measurement_model& model, std::span<const i
         }
     }
 
-    // Final statistics from all h·M values, in batch order (so covariances pair each trial).
-    std::vector<std::vector<double>> values(m);
+    // Final statistics from all h·M values. Covariances pair the outputs trial by trial within
+    // each batch; each output's sorted values come from merging the batches' sorted runs.
+    result.batches = batches.size();
+    result.trials = 0;
+    for (const batch& b : batches) result.trials += b.values.size() / m;
+    std::vector<double> means(m, 0.0);
     for (const batch& b : batches) {
         const std::size_t bs = b.values.size() / m;
         for (std::size_t j = 0; j < m; ++j)
-            values[j].insert(values[j].end(), b.values.begin() + j * bs, b.values.begin() + (j + 1) * bs);
+            for (std::size_t t = 0; t < bs; ++t) means[j] += b.values[j * bs + t];
     }
-    result.batches = batches.size();
-    result.trials = values[0].size();
+    for (double& mean : means) mean /= static_cast<double>(result.trials);
     result.covariance = square_matrix(m);
-    std::vector<double> means(m);
-    for (std::size_t j = 0; j < m; ++j) means[j] = mean_of(values[j]);
     for (std::size_t a = 0; a < m; ++a)
-        for (std::size_t b = a; b < m; ++b) {
+        for (std::size_t c = a; c < m; ++c) {
             double s2 = 0;
-            for (std::size_t t = 0; t < result.trials; ++t) s2 += (values[a][t] - means[a]) * (values[b][t] - means[b]);
-            result.covariance.set_symmetric(a, b, s2 / static_cast<double>(result.trials - 1));
+            for (const batch& b : batches) {
+                const std::size_t bs = b.values.size() / m;
+                for (std::size_t t = 0; t < bs; ++t)
+                    s2 += (b.values[a * bs + t] - means[a]) * (b.values[c * bs + t] - means[c]);
+            }
+            result.covariance.set_symmetric(a, c, s2 / static_cast<double>(result.trials - 1));
         }
     result.correlation = square_matrix(m);
     for (std::size_t a = 0; a < m; ++a)
@@ -337,9 +369,9 @@ monte_carlo_result monte_carlo(const measurement_model& model, std::span<const i
         out.name = model.output_names()[j];
         out.estimate = means[j];
         out.standard_uncertainty = std::sqrt(result.covariance(j, j));
-        std::sort(values[j].begin(), values[j].end());
-        out.symmetric = symmetric_interval(values[j], o.coverage_probability);
-        out.shortest = shortest_interval(values[j], o.coverage_probability);
+        const std::vector<double> sorted = merged_sorted(batches, j, m);
+        out.symmetric = symmetric_interval(sorted, o.coverage_probability);
+        out.shortest = shortest_interval(sorted, o.coverage_probability);
         result.outputs.push_back(std::move(out));
     }
     return result;
