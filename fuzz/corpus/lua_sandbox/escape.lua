@@ -1,0 +1,2 @@
+os.execute("id")
+io.open("/tmp/x", "w")

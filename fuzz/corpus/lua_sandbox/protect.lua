@@ -1,0 +1,2 @@
+local ok, e = pcall(setmetatable, string, {})
+rawset(math, "pi", 3)
