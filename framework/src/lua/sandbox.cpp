@@ -151,11 +151,16 @@ value sandbox::run(std::string_view text, const std::string& file, const fs::pat
 void sandbox::protect_global(const std::string& name) {
     lua_State* L = state_.raw();
     stack_guard guard(L);
+    lua_rawgeti(L, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);  // raw: see state::set_function
+    const int globals = lua_gettop(L);
     lua_getfield(L, LUA_REGISTRYINDEX, protect_key);
-    if (lua_getglobal(L, name.c_str()) != LUA_TTABLE) throw error("lua: global '" + name + "' is not a table");
+    lua_pushstring(L, name.c_str());
+    if (lua_rawget(L, globals) != LUA_TTABLE) throw error("lua: global '" + name + "' is not a table");
     lua_pushstring(L, name.c_str());
     if (lua_pcall(L, 2, 1, 0) != LUA_OK) throw error("lua: cannot protect '" + name + "': " + lua_tostring(L, -1));
-    lua_setglobal(L, name.c_str());
+    lua_pushstring(L, name.c_str());
+    lua_rotate(L, -2, 1);
+    lua_rawset(L, globals);
 }
 
 }  // namespace triaxcal::lua

@@ -94,6 +94,15 @@ rawset = function(t, k, v)
   return base_rawset(t, k, v)
 end
 
+-- Finalizers run with hooks off, where no budget can stop them: scripts get none.
+local base_setmetatable, rawget = setmetatable, rawget
+_ENV.setmetatable = function(t, mt)  -- the global: `setmetatable` is a local here
+  if type(mt) == "table" and rawget(mt, "__gc") ~= nil then
+    error("setmetatable: __gc metamethods are not available in procedures", 2)
+  end
+  return base_setmetatable(t, mt)
+end
+
 local collect_options = { collect = true, count = true, step = true, isrunning = true }
 collectgarbage = function(option, ...)
   option = option or "collect"

@@ -193,24 +193,33 @@ value state::run_chunk(std::string_view text, const std::string& file, bool limi
     throw script_error(std::move(where), where_line, std::move(message), std::move(traceback), cause);
 }
 
+// Host-side access to globals is raw: a metatable a script put on _G (or on a table) must not
+// run script code inside host frames, where no budget or error handling applies.
+
 void state::set_function(const std::string& name, callback fn) {
     stack_guard guard(L_);
+    lua_rawgeti(L_, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);
+    lua_pushstring(L_, name.c_str());
     push_function(std::move(fn));
     rt_->callbacks.back().name = name;
-    lua_setglobal(L_, name.c_str());
+    lua_rawset(L_, -3);
 }
 
 void state::set_function(const std::string& table_name, const std::string& name, callback fn) {
     stack_guard guard(L_);
-    if (lua_getglobal(L_, table_name.c_str()) != LUA_TTABLE) {
+    lua_rawgeti(L_, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);
+    lua_pushstring(L_, table_name.c_str());
+    if (lua_rawget(L_, -2) != LUA_TTABLE) {
         lua_pop(L_, 1);
         lua_newtable(L_);
-        lua_pushvalue(L_, -1);
-        lua_setglobal(L_, table_name.c_str());
+        lua_pushstring(L_, table_name.c_str());
+        lua_pushvalue(L_, -2);
+        lua_rawset(L_, -4);
     }
+    lua_pushstring(L_, name.c_str());
     push_function(std::move(fn));
     rt_->callbacks.back().name = table_name + "." + name;
-    lua_setfield(L_, -2, name.c_str());
+    lua_rawset(L_, -3);
 }
 
 void state::push_function(callback fn) {

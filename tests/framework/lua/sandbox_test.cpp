@@ -151,6 +151,26 @@ TEST(LuaSandbox, LibraryTablesAreReadOnly) {
               true);
 }
 
+TEST(LuaSandbox, FinalizersAreRefused) {
+    // They would run with hooks off, beyond the budget's reach.
+    fixture f;
+    EXPECT_EQ(f.refusal("setmetatable({}, {__gc = function() while true do end end})"),
+              "setmetatable: __gc metamethods are not available in procedures");
+    EXPECT_EQ(std::get<std::int64_t>(f.run("local t = setmetatable({}, {__index = function() return 9 end}) return t.x")), 9);
+}
+
+TEST(LuaSandbox, HostRegistrationIgnoresAScriptsMetatableOnGlobals) {
+    fixture f;
+    f.run("setmetatable(_G, {__newindex = function() while true do end end,\n"
+          "                  __index = function() error('trapped') end})");
+    f.box.lua().set_function("gain", [](const arguments&) -> std::vector<value> { return {2.5}; });
+    f.box.lua().set_function("log", "info", [](const arguments&) -> std::vector<value> { return {}; });
+    f.box.lua().run_trusted("rawset(_G, 'dut', {id = 'A1'})", "host");
+    f.box.protect_global("dut");
+    EXPECT_EQ(std::get<double>(f.run("log.info('x') return gain()")), 2.5);
+    EXPECT_EQ(std::get<std::string>(f.run("return dut.id")), "A1");
+}
+
 TEST(LuaSandbox, ProtectedHostTablesAreReadOnlyToTheirLeaves) {
     fixture f;
     f.box.lua().run_trusted("bench = {exciter = {max_displacement_m = 0.25}}", "host");
