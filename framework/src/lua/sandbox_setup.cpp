@@ -94,13 +94,27 @@ rawset = function(t, k, v)
   return base_rawset(t, k, v)
 end
 
--- Finalizers run with hooks off, where no budget can stop them: scripts get none.
-local base_setmetatable, rawget = setmetatable, rawget
+-- The budget's hook raises its error from inside a hook, which leaves hooks off until a
+-- protected call unwinds. Code that Lua runs before that point (a message handler, __close
+-- handlers when a coroutine is closed) or with hooks off anyway (finalizers) would be beyond
+-- the budget's reach, so scripts get no __gc or __close metamethods, and xpcall's handler is
+-- called after unwinding (without debug, a handler cannot look at the failed stack anyway).
+local base_setmetatable, base_pcall, rawget = setmetatable, pcall, rawget
+local pack, unpack = table.pack, table.unpack
 _ENV.setmetatable = function(t, mt)  -- the global: `setmetatable` is a local here
-  if type(mt) == "table" and rawget(mt, "__gc") ~= nil then
-    error("setmetatable: __gc metamethods are not available in procedures", 2)
+  if type(mt) == "table" then
+    for _, event in next, { "__gc", "__close" } do
+      if rawget(mt, event) ~= nil then
+        error("setmetatable: " .. event .. " metamethods are not available in procedures", 2)
+      end
+    end
   end
   return base_setmetatable(t, mt)
+end
+xpcall = function(f, handler, ...)
+  local results = pack(base_pcall(f, ...))
+  if results[1] then return unpack(results, 1, results.n) end
+  return false, handler(results[2])
 end
 
 local collect_options = { collect = true, count = true, step = true, isrunning = true }

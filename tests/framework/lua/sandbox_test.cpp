@@ -123,6 +123,17 @@ TEST(LuaSandbox, EndlessLoopsEndWithTheBudgetError) {
     EXPECT_EQ(f.refusal("while true do pcall(function() while true do end end) end"), budget);
     EXPECT_EQ(f.refusal("local co = coroutine.wrap(function() while true do end end)\nco()"), budget);
     EXPECT_EQ(f.refusal("local function f() return f() end\nreturn f()"), budget);  // tail calls
+    // An xpcall handler runs under the same budget, and __close handlers are refused (a
+    // coroutine's would run with hooks off).
+    EXPECT_EQ(f.refusal("xpcall(function() while true do end end, function() while true do end end)"), budget);
+    EXPECT_EQ(f.refusal("local x <close> = setmetatable({}, {__close = function() while true do end end})"),
+              "setmetatable: __close metamethods are not available in procedures");
+    EXPECT_EQ(std::get<std::string>(f.run("local ok, m = xpcall(function() error('e', 0) end, function(m) return m .. '!' end)\n"
+                                          "return tostring(ok) .. m")),
+              "falsee!");
+    EXPECT_EQ(std::get<std::int64_t>(f.run("local ok, a, b = xpcall(function(x) return x, x + 1 end, print, 4)\n"
+                                           "return a * 10 + b")),
+              45);
     EXPECT_EQ(std::get<std::int64_t>(f.run("return 3")), 3);
 }
 
