@@ -60,11 +60,16 @@ void push_callback(lua_State* L, callback_entry& entry) {
 }
 
 void push_value(lua_State* L, const value& v) {
-    if (std::holds_alternative<std::monostate>(v)) lua_pushnil(L);
-    else if (const bool* b = std::get_if<bool>(&v)) lua_pushboolean(L, *b ? 1 : 0);
-    else if (const auto* i = std::get_if<std::int64_t>(&v)) lua_pushinteger(L, static_cast<lua_Integer>(*i));
-    else if (const double* d = std::get_if<double>(&v)) lua_pushnumber(L, *d);
-    else if (const auto* s = std::get_if<std::string>(&v)) lua_pushlstring(L, s->data(), s->size());
+    if (std::holds_alternative<std::monostate>(v))
+        lua_pushnil(L);
+    else if (const bool* b = std::get_if<bool>(&v))
+        lua_pushboolean(L, *b ? 1 : 0);
+    else if (const auto* i = std::get_if<std::int64_t>(&v))
+        lua_pushinteger(L, static_cast<lua_Integer>(*i));
+    else if (const double* d = std::get_if<double>(&v))
+        lua_pushnumber(L, *d);
+    else if (const auto* s = std::get_if<std::string>(&v))
+        lua_pushlstring(L, s->data(), s->size());
     else {
         const handle& h = std::get<handle>(v);
         if (luaL_getmetatable(L, h.type.c_str()) != LUA_TTABLE) {
@@ -81,7 +86,8 @@ void push_value(lua_State* L, const value& v) {
 value to_value(lua_State* L, int index) {
     index = lua_absindex(L, index);
     switch (lua_type(L, index)) {
-        case LUA_TBOOLEAN: return lua_toboolean(L, index) != 0;
+        case LUA_TBOOLEAN:
+            return lua_toboolean(L, index) != 0;
         case LUA_TNUMBER:
             if (lua_isinteger(L, index)) return static_cast<std::int64_t>(lua_tointeger(L, index));
             return static_cast<double>(lua_tonumber(L, index));
@@ -102,7 +108,8 @@ value to_value(lua_State* L, int index) {
             lua_pop(L, 2);
             return v;
         }
-        default: return {};
+        default:
+            return {};
     }
 }
 
@@ -145,9 +152,11 @@ std::shared_ptr<void> arguments::handle_object(int index, const std::string& typ
     return *static_cast<object_ptr*>(p);
 }
 
-void state::define_handle_type(const std::string& type, const std::map<std::string, callback>& methods) {
+void state::define_handle_type(const std::string& type,
+                               const std::map<std::string, callback>& methods) {
     stack_guard guard(L_);
-    if (!luaL_newmetatable(L_, type.c_str())) throw error("lua: handle type '" + type + "' defined twice");
+    if (!luaL_newmetatable(L_, type.c_str()))
+        throw error("lua: handle type '" + type + "' defined twice");
     lua_pushcfunction(L_, collect_handle);
     lua_setfield(L_, -2, "__gc");
     lua_pushstring(L_, ("a " + type + " handle").c_str());

@@ -1,12 +1,11 @@
 #pragma once
 /// Internal to framework/src/lua: the bookkeeping a state shares with the C functions that Lua
 /// calls (allocator, count hook, message handler, callback trampolines). Includes Lua's headers.
-#include <lua.hpp>
-
 #include <cstddef>
 #include <cstdint>
 #include <exception>
 #include <list>
+#include <lua.hpp>
 #include <string>
 
 #include "lua/state.hpp"
@@ -31,8 +30,8 @@ struct state::runtime {
     std::string budget_message;     ///< prebuilt, so raising it needs no formatting
     std::string memory_message;
     // Filled by the message handler for the error that ends a run.
-    std::string error_source;       ///< full chunk name of the innermost Lua frame
-    std::string error_short_src;    ///< the same as Lua abbreviates it in messages
+    std::string error_source;     ///< full chunk name of the innermost Lua frame
+    std::string error_short_src;  ///< the same as Lua abbreviates it in messages
     int error_line = 0;
     std::string traceback;
     // The last exception a callback converted to a Lua error, and the message it became.

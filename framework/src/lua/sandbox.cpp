@@ -46,7 +46,8 @@ int load_include(lua_State* L, const sandbox& box) noexcept {
             host_section host(rt);
             name = arguments(L, "include").string(1);
         }
-        const fs::path file = resolve_include(name, box.procedure_directory(), box.library_directory());
+        const fs::path file =
+            resolve_include(name, box.procedure_directory(), box.library_directory());
         const std::string text = read_text(file);
         lua_settop(L, 1);
         const std::string chunk = "@" + file.string();
@@ -85,11 +86,14 @@ fs::path resolve_include(const std::string& name, const fs::path& procedure_dire
     const fs::path relative(name);
     if (name.empty()) throw error("include \"\": empty file name");
     if (relative.has_root_name() || relative.has_root_directory())
-        throw error(quoted + "absolute paths are not allowed; name a file in the procedure's "
-                             "directory or in the procedure library");
+        throw error(quoted +
+                    "absolute paths are not allowed; name a file in the procedure's "
+                    "directory or in the procedure library");
     for (const fs::path& part : relative)
-        if (part == "..") throw error(quoted + "'..' is not allowed; name a file in the procedure's "
-                                               "directory or in the procedure library");
+        if (part == "..")
+            throw error(quoted +
+                        "'..' is not allowed; name a file in the procedure's "
+                        "directory or in the procedure library");
     if (relative.extension() != ".lua") throw error(quoted + "only .lua files can be included");
     std::string searched;
     for (const fs::path& root : {procedure_directory, library_directory}) {
@@ -105,13 +109,16 @@ fs::path resolve_include(const std::string& name, const fs::path& procedure_dire
         if (!is_within(canonical, canonical_root))
             throw error(quoted + candidate.string() + " resolves to " + canonical.string() +
                         ", outside " + root.string());
-        if (!fs::is_regular_file(canonical, ec)) throw error(quoted + candidate.string() + " is not a file");
+        if (!fs::is_regular_file(canonical, ec))
+            throw error(quoted + candidate.string() + " is not a file");
         return canonical;
     }
-    throw error(quoted + "no such file in " + (searched.empty() ? "any include directory" : searched));
+    throw error(quoted + "no such file in " +
+                (searched.empty() ? "any include directory" : searched));
 }
 
-sandbox::sandbox(sandbox_options options) : options_(std::move(options)), state_(options_.resource_limits) {
+sandbox::sandbox(sandbox_options options)
+    : options_(std::move(options)), state_(options_.resource_limits) {
     lua_State* L = state_.raw();
     stack_guard guard(L);
     open_library(L, LUA_GNAME, luaopen_base);
@@ -122,7 +129,8 @@ sandbox::sandbox(sandbox_options options) : options_(std::move(options)), state_
     open_library(L, LUA_COLIBNAME, luaopen_coroutine);
     open_library(L, LUA_OSLIBNAME, luaopen_os);
     // luaopen_os registers os globally; the setup keeps only time, clock and date of it.
-    auto print = options_.print ? options_.print : [](const std::string& line) { std::cout << line << '\n'; };
+    auto print = options_.print ? options_.print
+                                : [](const std::string& line) { std::cout << line << '\n'; };
     state_.set_function("__host_print", [print](const arguments& args) -> std::vector<value> {
         print(args.string(1));
         return {};
@@ -143,7 +151,8 @@ value sandbox::run_file(const fs::path& file) {
     return run(text, file.string(), file.has_parent_path() ? file.parent_path() : fs::path("."));
 }
 
-value sandbox::run(std::string_view text, const std::string& file, const fs::path& procedure_directory) {
+value sandbox::run(std::string_view text, const std::string& file,
+                   const fs::path& procedure_directory) {
     procedure_directory_ = procedure_directory;
     return state_.run(text, file);
 }
@@ -155,9 +164,11 @@ void sandbox::protect_global(const std::string& name) {
     const int globals = lua_gettop(L);
     lua_getfield(L, LUA_REGISTRYINDEX, protect_key);
     lua_pushstring(L, name.c_str());
-    if (lua_rawget(L, globals) != LUA_TTABLE) throw error("lua: global '" + name + "' is not a table");
+    if (lua_rawget(L, globals) != LUA_TTABLE)
+        throw error("lua: global '" + name + "' is not a table");
     lua_pushstring(L, name.c_str());
-    if (lua_pcall(L, 2, 1, 0) != LUA_OK) throw error("lua: cannot protect '" + name + "': " + lua_tostring(L, -1));
+    if (lua_pcall(L, 2, 1, 0) != LUA_OK)
+        throw error("lua: cannot protect '" + name + "': " + lua_tostring(L, -1));
     lua_pushstring(L, name.c_str());
     lua_rotate(L, -2, 1);
     lua_rawset(L, globals);

@@ -14,7 +14,7 @@ namespace triaxcal::lua {
 
 /// How a sandbox is set up.
 struct sandbox_options {
-    limits resource_limits;                ///< budget and memory cap of every run
+    limits resource_limits;                   ///< budget and memory cap of every run
     std::filesystem::path library_directory;  ///< the shipped procedures/lib/ (empty: none)
     /// Where print() writes one line (arguments joined by tabs); default: standard output.
     std::function<void(const std::string&)> print;
@@ -42,8 +42,12 @@ public:
     void protect_global(const std::string& name);
 
     /// For include(): the procedure's directory of the current run and the library directory.
-    const std::filesystem::path& procedure_directory() const noexcept { return procedure_directory_; }
-    const std::filesystem::path& library_directory() const noexcept { return options_.library_directory; }
+    const std::filesystem::path& procedure_directory() const noexcept {
+        return procedure_directory_;
+    }
+    const std::filesystem::path& library_directory() const noexcept {
+        return options_.library_directory;
+    }
 
 private:
     sandbox_options options_;

@@ -73,7 +73,8 @@ int message_handler(lua_State* L) {
     for (int level = 1; lua_getstack(L, level, &ar) != 0; ++level) {
         lua_getinfo(L, "Sl", &ar);
         if (ar.currentline > 0) {
-            rt.error_source = ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
+            rt.error_source =
+                ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
             rt.error_short_src = ar.short_src;
             rt.error_line = ar.currentline;
             break;
@@ -88,7 +89,8 @@ int message_handler(lua_State* L) {
 
 /// Splits Lua's "src:line: text" prefix off a message; false if there is none.
 bool split_location(const std::string& m, std::string& src, int& line, std::string& text) {
-    for (std::size_t colon = m.find(':'); colon != std::string::npos; colon = m.find(':', colon + 1)) {
+    for (std::size_t colon = m.find(':'); colon != std::string::npos;
+         colon = m.find(':', colon + 1)) {
         std::size_t end = colon + 1;
         while (end < m.size() && m[end] >= '0' && m[end] <= '9') ++end;
         if (end > colon + 1 && m.compare(end, 2, ": ") == 0) {
@@ -105,8 +107,12 @@ bool split_location(const std::string& m, std::string& src, int& line, std::stri
 
 script_error::script_error(std::string file, int line, std::string message, std::string traceback,
                            std::exception_ptr cause)
-    : error(located(file, line, message, traceback)), file_(std::move(file)), line_(line),
-      message_(std::move(message)), traceback_(std::move(traceback)), cause_(std::move(cause)) {}
+    : error(located(file, line, message, traceback)),
+      file_(std::move(file)),
+      line_(line),
+      message_(std::move(message)),
+      traceback_(std::move(traceback)),
+      cause_(std::move(cause)) {}
 
 stack_guard::stack_guard(lua_State* L) : L_(L), top_(lua_gettop(L)) {}
 stack_guard::~stack_guard() { lua_settop(L_, top_); }
@@ -130,7 +136,9 @@ void state::set_limits(const limits& l) noexcept { rt_->lim = l; }
 int state::stack_depth() const { return lua_gettop(L_); }
 std::size_t state::memory_in_use() const noexcept { return rt_->used; }
 
-value state::run(std::string_view text, const std::string& file) { return run_chunk(text, file, true); }
+value state::run(std::string_view text, const std::string& file) {
+    return run_chunk(text, file, true);
+}
 value state::run_trusted(std::string_view text, const std::string& file) {
     return run_chunk(text, file, false);
 }
@@ -141,9 +149,12 @@ value state::run_chunk(std::string_view text, const std::string& file, bool limi
     if (!lua_checkstack(L_, 4)) throw error("lua: stack overflow in the host");
     rt.memory_exhausted = rt.budget_exhausted = false;
     rt.executed = 0;
-    rt.hook_interval = static_cast<int>(std::clamp<std::uint64_t>(rt.lim.instruction_budget, 1, 1000));
-    rt.budget_message = "instruction budget of " + std::to_string(rt.lim.instruction_budget) + " exhausted";
-    rt.memory_message = "memory limit of " + std::to_string(rt.lim.memory_limit) + " bytes exceeded";
+    rt.hook_interval =
+        static_cast<int>(std::clamp<std::uint64_t>(rt.lim.instruction_budget, 1, 1000));
+    rt.budget_message =
+        "instruction budget of " + std::to_string(rt.lim.instruction_budget) + " exhausted";
+    rt.memory_message =
+        "memory limit of " + std::to_string(rt.lim.memory_limit) + " bytes exceeded";
     rt.error_source.clear();
     rt.error_short_src.clear();
     rt.error_line = 0;
@@ -170,8 +181,9 @@ value state::run_chunk(std::string_view text, const std::string& file, bool limi
         throw script_error(file, 0, rt.memory_message, "");
     }
 
-    std::string raw = lua_type(L_, -1) == LUA_TSTRING ? lua_tostring(L_, -1)
-                      : std::string("(error object is a ") + luaL_typename(L_, -1) + " value)";
+    std::string raw = lua_type(L_, -1) == LUA_TSTRING
+                          ? lua_tostring(L_, -1)
+                          : std::string("(error object is a ") + luaL_typename(L_, -1) + " value)";
     std::string src, text_part;
     int line = 0;
     std::string where = rt.error_source.empty() ? file : rt.error_source;
@@ -179,18 +191,23 @@ value state::run_chunk(std::string_view text, const std::string& file, bool limi
     std::string message = raw;
     if (split_location(raw, src, line, text_part)) {
         // Lua's own prefix is the authority (error(msg, 2) points at the caller).
-        where = src == rt.error_short_src ? rt.error_source : src == file || status == LUA_ERRSYNTAX ? file : src;
+        where = src == rt.error_short_src                ? rt.error_source
+                : src == file || status == LUA_ERRSYNTAX ? file
+                                                         : src;
         where_line = line;
         message = text_part;
     }
     const bool over_memory = rt.memory_exhausted || (status == LUA_ERRMEM && limited);
-    if (rt.budget_exhausted && message != rt.budget_message) message = rt.budget_message;
-    else if (!rt.budget_exhausted && over_memory && message != rt.memory_message) message = rt.memory_message;
+    if (rt.budget_exhausted && message != rt.budget_message)
+        message = rt.budget_message;
+    else if (!rt.budget_exhausted && over_memory && message != rt.memory_message)
+        message = rt.memory_message;
     std::exception_ptr cause;
     if (rt.callback_exception && raw == rt.callback_message) cause = rt.callback_exception;
     std::string traceback = status == LUA_ERRSYNTAX ? std::string() : rt.traceback;
     if (over_memory) lua_gc(L_, LUA_GCCOLLECT);
-    throw script_error(std::move(where), where_line, std::move(message), std::move(traceback), cause);
+    throw script_error(std::move(where), where_line, std::move(message), std::move(traceback),
+                       cause);
 }
 
 // Host-side access to globals is raw: a metatable a script put on _G (or on a table) must not

@@ -25,9 +25,9 @@ class script_error : public error {
 public:
     script_error(std::string file, int line, std::string message, std::string traceback,
                  std::exception_ptr cause = nullptr);
-    const std::string& file() const noexcept { return file_; }       ///< chunk's file name
-    int line() const noexcept { return line_; }                      ///< 1-based; 0 = unknown
-    const std::string& message() const noexcept { return message_; } ///< without location
+    const std::string& file() const noexcept { return file_; }        ///< chunk's file name
+    int line() const noexcept { return line_; }                       ///< 1-based; 0 = unknown
+    const std::string& message() const noexcept { return message_; }  ///< without location
     const std::string& traceback() const noexcept { return traceback_; }
     /// The C++ exception a callback threw, when that is what ended the script (else null), so
     /// the host can tell an operator abort or an instrument fault from a script bug.
@@ -69,12 +69,12 @@ value make_handle(std::string type, std::shared_ptr<T> object) {
 class arguments {
 public:
     arguments(lua_State* L, std::string_view function) : L_(L), function_(function) {}
-    int size() const;                                  ///< number of arguments passed
-    bool is_nil(int index) const;                      ///< absent or nil
-    double number(int index) const;                    ///< integer or float
-    std::int64_t integer(int index) const;             ///< integer or integral float
-    bool boolean(int index) const;                     ///< a true boolean, not truthiness
-    std::string string(int index) const;               ///< a string (numbers are refused)
+    int size() const;                       ///< number of arguments passed
+    bool is_nil(int index) const;           ///< absent or nil
+    double number(int index) const;         ///< integer or float
+    std::int64_t integer(int index) const;  ///< integer or integral float
+    bool boolean(int index) const;          ///< a true boolean, not truthiness
+    std::string string(int index) const;    ///< a string (numbers are refused)
     /// The object of a handle of `type`, or an error if argument `index` is anything else.
     template <class T>
     std::shared_ptr<T> object(int index, const std::string& type) const {
@@ -119,9 +119,9 @@ public:
 
     lua_State* raw() const noexcept { return L_; }  ///< for the sandbox and the tests
     const limits& resource_limits() const noexcept;
-    void set_limits(const limits& l) noexcept;     ///< applies from the next run()
-    int stack_depth() const;                       ///< lua_gettop
-    std::size_t memory_in_use() const noexcept;    ///< bytes currently allocated
+    void set_limits(const limits& l) noexcept;   ///< applies from the next run()
+    int stack_depth() const;                     ///< lua_gettop
+    std::size_t memory_in_use() const noexcept;  ///< bytes currently allocated
 
     /// Compiles `text` (text only; bytecode is refused) as chunk `file` and runs it under the
     /// limits. Returns the chunk's first result converted to a value. The state stays usable
@@ -140,7 +140,8 @@ public:
     void push(const value& v);
     /// Defines userdata type `type`: a locked metatable whose methods are callbacks taking the
     /// handle as first argument (`obj:method(...)`); the object is released by __gc.
-    void define_handle_type(const std::string& type, const std::map<std::string, callback>& methods);
+    void define_handle_type(const std::string& type,
+                            const std::map<std::string, callback>& methods);
 
     /// Bookkeeping shared with the C functions of the implementation (allocator, hook,
     /// trampolines); defined in state.cpp.

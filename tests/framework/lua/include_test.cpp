@@ -21,9 +21,10 @@ struct tree {
     fs::path proc = dir.path() / "proc";
     fs::path lib = dir.path() / "lib";
     fs::path outside = dir.path() / "outside";
-    sandbox box{sandbox_options{.resource_limits = {},
-                                .library_directory = lib,
-                                .print = [this](const std::string& line) { printed.push_back(line); }}};
+    sandbox box{sandbox_options{
+        .resource_limits = {}, .library_directory = lib, .print = [this](const std::string& line) {
+            printed.push_back(line);
+        }}};
     tree() {
         dir.write("proc/helper.lua", "return 'helper from proc'");
         dir.write("lib/sweep.lua", "local m = {}\nfunction m.points(n) return n * 2 end\nreturn m");
@@ -35,13 +36,17 @@ struct tree {
         const fs::path file = dir.write("proc/main.lua", text);
         return box.run_file(file);
     }
-    std::string refusal(const std::string& text) { return error_of([&] { main(text); }).message(); }
+    std::string refusal(const std::string& text) {
+        return error_of([&] { main(text); }).message();
+    }
 };
 
 TEST(LuaInclude, LoadsFromTheProcedureDirectoryThenTheLibrary) {
     tree t;
     EXPECT_EQ(std::get<std::string>(t.main("return include 'helper.lua'")), "helper from proc");
-    EXPECT_EQ(std::get<std::int64_t>(t.main("local sweep = include 'sweep.lua'\nreturn sweep.points(21)")), 42);
+    EXPECT_EQ(std::get<std::int64_t>(
+                  t.main("local sweep = include 'sweep.lua'\nreturn sweep.points(21)")),
+              42);
 }
 
 TEST(LuaInclude, ErrorsInAnIncludedFileNameThatFile) {
@@ -57,7 +62,8 @@ TEST(LuaInclude, ParentDirectoryIsRefused) {
     tree t;
     const auto e = error_of([&] { t.main("\ninclude '../outside/x.lua'"); });
     EXPECT_EQ(e.line(), 2);
-    EXPECT_TRUE(has(e.message(), "include \"../outside/x.lua\": '..' is not allowed")) << e.message();
+    EXPECT_TRUE(has(e.message(), "include \"../outside/x.lua\": '..' is not allowed"))
+        << e.message();
     EXPECT_TRUE(has(t.refusal("include 'sub/../../outside/x.lua'"), "'..' is not allowed"));
     EXPECT_TRUE(t.printed.empty());
 }
@@ -75,7 +81,8 @@ TEST(LuaInclude, SymlinksLeadingOutsideAreRefused) {
     fs::create_directories(t.lib);
     fs::create_directory_symlink(t.outside, t.lib / "shared");
     const std::string file_link = t.refusal("include 'link.lua'");
-    EXPECT_TRUE(has(file_link, "resolves to " + fs::canonical(t.outside / "x.lua").string())) << file_link;
+    EXPECT_TRUE(has(file_link, "resolves to " + fs::canonical(t.outside / "x.lua").string()))
+        << file_link;
     EXPECT_TRUE(has(file_link, "outside " + t.proc.string())) << file_link;
     EXPECT_TRUE(has(t.refusal("include 'shared/x.lua'"), "outside " + t.lib.string()));
     EXPECT_TRUE(t.printed.empty());
@@ -89,16 +96,20 @@ TEST(LuaInclude, SymlinkInsideTheDirectoryIsFollowed) {
 
 TEST(LuaInclude, OtherRefusals) {
     tree t;
-    EXPECT_TRUE(has(t.refusal("include 'missing.lua'"), "include \"missing.lua\": no such file in " + t.proc.string()));
+    EXPECT_TRUE(has(t.refusal("include 'missing.lua'"),
+                    "include \"missing.lua\": no such file in " + t.proc.string()));
     EXPECT_TRUE(has(t.refusal("include 'notes.txt'"), "only .lua files can be included"));
-    EXPECT_TRUE(has(t.refusal("include(42)"), "bad argument #1 to 'include' (string expected, got number)"));
+    EXPECT_TRUE(has(t.refusal("include(42)"),
+                    "bad argument #1 to 'include' (string expected, got number)"));
     t.dir.write("proc/binary.lua", std::string("\x1bLua") + "T");
-    EXPECT_TRUE(has(t.refusal("include 'binary.lua'"), "attempt to load a binary chunk (mode is 't')"));
+    EXPECT_TRUE(
+        has(t.refusal("include 'binary.lua'"), "attempt to load a binary chunk (mode is 't')"));
 }
 
 TEST(LuaInclude, WithoutAProcedureDirectoryOnlyTheLibraryIsSearched) {
     tree t;
-    EXPECT_EQ(std::get<std::string>(t.box.run("return include 'helper.lua'", "inline.lua", {})), "helper from lib");
+    EXPECT_EQ(std::get<std::string>(t.box.run("return include 'helper.lua'", "inline.lua", {})),
+              "helper from lib");
     EXPECT_EQ(resolve_include("helper.lua", t.proc, t.lib), fs::canonical(t.proc / "helper.lua"));
     EXPECT_EQ(resolve_include("helper.lua", {}, t.lib), fs::canonical(t.lib / "helper.lua"));
 }

@@ -17,7 +17,9 @@ script_error error_of(const std::function<void()>& f) {
     return script_error("", 0, "", "");
 }
 
-bool has(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool has(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
 
 scratch_dir::scratch_dir() {
     std::random_device seed;
@@ -30,7 +32,8 @@ scratch_dir::~scratch_dir() {
     std::filesystem::remove_all(path_, ec);
 }
 
-std::filesystem::path scratch_dir::write(const std::string& relative, const std::string& text) const {
+std::filesystem::path scratch_dir::write(const std::string& relative,
+                                         const std::string& text) const {
     const auto file = path_ / relative;
     std::filesystem::create_directories(file.parent_path());
     std::ofstream(file, std::ios::binary) << text;

@@ -1,10 +1,11 @@
 // The RAII layer on a bare state (no libraries): results, errors with file:line and traceback,
 // C++ callbacks and their exceptions, limits, handles, stack balance, reuse after errors.
+#include "lua/state.hpp"
+
 #include <gtest/gtest.h>
 
 #include <lua.hpp>
 
-#include "lua/state.hpp"
 #include "lua_test_support.hpp"
 
 namespace triaxcal::lua {
@@ -40,7 +41,8 @@ TEST(LuaState, RuntimeErrorCarriesLocationAndTraceback) {
     EXPECT_TRUE(has(e.message(), "attempt to index a nil value")) << e.message();
     EXPECT_TRUE(has(e.traceback(), "stack traceback:")) << e.traceback();
     EXPECT_TRUE(has(e.traceback(), "deep.lua:4")) << e.traceback();  // the calling line
-    EXPECT_EQ(std::string(e.what()).rfind("deep.lua:2: attempt to index a nil value", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind("deep.lua:2: attempt to index a nil value", 0), 0u)
+        << e.what();
 }
 
 TEST(LuaState, CallbackReceivesArgumentsAndReturnsValues) {
@@ -48,10 +50,12 @@ TEST(LuaState, CallbackReceivesArgumentsAndReturnsValues) {
     s.set_function("scale", [](const arguments& a) -> std::vector<value> {
         return {a.number(1) * static_cast<double>(a.integer(2)), a.string(3) + "!"};
     });
-    s.set_function("bench", "name", [](const arguments&) -> std::vector<value> { return {std::string("sim")}; });
+    s.set_function("bench", "name",
+                   [](const arguments&) -> std::vector<value> { return {std::string("sim")}; });
     // 1.5 * 4 = 6 exactly.
     EXPECT_EQ(std::get<double>(s.run("local v, w = scale(1.5, 4, 'ok') return v", "c.lua")), 6.0);
-    EXPECT_EQ(std::get<std::string>(s.run("local v, w = scale(1, 1, 'ok') return w", "c.lua")), "ok!");
+    EXPECT_EQ(std::get<std::string>(s.run("local v, w = scale(1, 1, 'ok') return w", "c.lua")),
+              "ok!");
     EXPECT_EQ(std::get<std::string>(s.run("return bench.name()", "c.lua")), "sim");
 }
 
@@ -98,7 +102,8 @@ TEST(LuaState, InstructionBudgetEndsAnEndlessLoop) {
 
 TEST(LuaState, MemoryCapEndsAGrowingTable) {
     state s(limits{.instruction_budget = 100'000'000, .memory_limit = 1u << 20});
-    const auto e = error_of([&] { s.run("local t = {}\nfor i = 1, 1e9 do t[i] = i end", "grow.lua"); });
+    const auto e =
+        error_of([&] { s.run("local t = {}\nfor i = 1, 1e9 do t[i] = i end", "grow.lua"); });
     EXPECT_EQ(e.message(), "memory limit of 1048576 bytes exceeded");
     EXPECT_LE(s.memory_in_use(), std::size_t{1} << 20);  // the table was collected
     EXPECT_EQ(std::get<std::int64_t>(s.run("return 1", "after.lua")), 1);
@@ -144,7 +149,9 @@ TEST(LuaState, HandlesCallMethodsAndAreReleasedByTheCollector) {
         s.set_function("make_counter", [&shared](const arguments&) -> std::vector<value> {
             return {make_handle("counter", shared)};
         });
-        EXPECT_EQ(std::get<std::int64_t>(s.run("local c = make_counter() c:add(2) return c:add(3)", "h.lua")), 5);
+        EXPECT_EQ(std::get<std::int64_t>(
+                      s.run("local c = make_counter() c:add(2) return c:add(3)", "h.lua")),
+                  5);
         const value h = s.run("return make_counter()", "h.lua");
         EXPECT_EQ(std::get<handle>(h).type, "counter");
         // A handle of another type, or a plain value, is refused by name.
