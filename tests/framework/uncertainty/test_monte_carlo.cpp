@@ -8,6 +8,7 @@
 
 #include "triaxcal/error.hpp"
 #include "triaxcal/uncertainty.hpp"
+#include "jcgm101_mass.hpp"
 
 namespace unc = triaxcal::uncertainty;
 
@@ -15,18 +16,8 @@ namespace {
 
 const auto additive = unc::make_model(4, {"Y"}, [](auto x, auto y) { y[0] = x[0] + x[1] + x[2] + x[3]; });
 
-unc::measurement_model mass_model() {
-    return unc::make_model(5, {"delta_m"}, [](auto x, auto y) {
-        y[0] = (x[0] + x[1]) * (1.0 + (x[2] - 1.2) * (1.0 / x[3] - 1.0 / x[4])) - 100000.0;
-    });
-}
-
-std::vector<unc::input_quantity> mass_inputs() {
-    return {unc::normal_input("m_Rc", 100000.000, 0.050), unc::normal_input("dm_Rc", 1.234, 0.020),
-            unc::from_half_width("rho_a", 1.20, 0.10, unc::distribution::rectangular),
-            unc::from_half_width("rho_W", 8000, 1000, unc::distribution::rectangular),
-            unc::from_half_width("rho_R", 8000, 50, unc::distribution::rectangular)};
-}
+using unc::jcgm101::mass_inputs;
+using unc::jcgm101::mass_model;
 
 }  // namespace
 

@@ -49,7 +49,7 @@ TEST(UncertaintyInputs, ExpandedAndTypeA) {
     EXPECT_THROW(unc::type_a("one", std::vector<double>{1.0}), triaxcal::analysis_error);
 }
 
-TEST(UncertaintyStatistics, NormalQuantileToDoublePrecision) {
+TEST(UncertaintyStatistics, NormalQuantileAtDoublePrecision) {
     // Reference values of Φ⁻¹ to 16 digits; the Halley refinement brings them to ~1e-15.
     EXPECT_NEAR(unc::normal_quantile(0.975), 1.959963984540054, 1e-14);
     EXPECT_NEAR(unc::normal_quantile(0.99), 2.326347874040841, 1e-14);
