@@ -9,14 +9,14 @@
 #include <vector>
 
 #include "triaxcal/uncertainty.hpp"
-#include "../tests/framework/uncertainty/jcgm101_mass.hpp"
+#include "../tests/framework/uncertainty/public_vectors.hpp"
 
 namespace {
 
 namespace unc = triaxcal::uncertainty;
 
-using unc::jcgm101::mass_inputs;
-using unc::jcgm101::mass_model;
+using unc::vectors::mass_inputs;
+using unc::vectors::mass_model;
 
 /// 10^6 trials of §9.3; the argument is the number of worker threads.
 void bm_monte_carlo_mass_calibration(benchmark::State& state) {
@@ -50,20 +50,9 @@ BENCHMARK(bm_monte_carlo_adaptive)->Unit(benchmark::kMillisecond)->UseRealTime()
 
 /// One law-of-propagation evaluation of GUM H.2 (dual-number Jacobian, covariance, k).
 void bm_gum_impedance(benchmark::State& state) {
-    const auto model = unc::make_model(3, {"R", "X", "Z"}, [](auto x, auto y) {
-        using std::cos;
-        using std::sin;
-        y[0] = x[0] / x[1] * cos(x[2]);
-        y[1] = x[0] / x[1] * sin(x[2]);
-        y[2] = x[0] / x[1];
-    });
-    const std::vector<unc::input_quantity> in{unc::normal_input("V", 4.999, 0.0032),
-                                              unc::normal_input("I", 0.019661, 9.5e-6),
-                                              unc::normal_input("phi", 1.04446, 0.00075)};
-    auto r = unc::square_matrix::identity(3);
-    r.set_symmetric(0, 1, -0.36);
-    r.set_symmetric(0, 2, 0.86);
-    r.set_symmetric(1, 2, -0.65);
+    const auto model = unc::vectors::impedance_model();
+    const auto in = unc::vectors::impedance_inputs();
+    const auto r = unc::vectors::impedance_correlation();
     for (auto _ : state) benchmark::DoNotOptimize(unc::propagate(model, in, r).outputs[2].standard_uncertainty);
 }
 BENCHMARK(bm_gum_impedance)->Unit(benchmark::kMicrosecond);

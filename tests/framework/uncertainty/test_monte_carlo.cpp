@@ -8,7 +8,7 @@
 
 #include "triaxcal/error.hpp"
 #include "triaxcal/uncertainty.hpp"
-#include "jcgm101_mass.hpp"
+#include "public_vectors.hpp"
 
 namespace unc = triaxcal::uncertainty;
 
@@ -16,8 +16,8 @@ namespace {
 
 const auto additive = unc::make_model(4, {"Y"}, [](auto x, auto y) { y[0] = x[0] + x[1] + x[2] + x[3]; });
 
-using unc::jcgm101::mass_inputs;
-using unc::jcgm101::mass_model;
+using unc::vectors::mass_inputs;
+using unc::vectors::mass_model;
 
 }  // namespace
 
@@ -141,19 +141,9 @@ TEST(UncertaintyMonteCarlo, EachDistributionHasItsStatedStandardUncertainty) {
 TEST(UncertaintyMonteCarlo, CorrelatedNormalsFollowTheirCorrelationMatrix) {
     // GUM H.2 by Monte Carlo: the model is nearly linear at these relative u (< 0.1 %), so the
     // outputs' u and correlations match the GUM's; r is estimated to (1 − r²)/√M ≈ 1e-3.
-    const auto model = unc::make_model(3, {"R", "X", "Z"}, [](auto x, auto y) {
-        using std::cos; using std::sin;
-        y[0] = x[0] / x[1] * cos(x[2]);
-        y[1] = x[0] / x[1] * sin(x[2]);
-        y[2] = x[0] / x[1];
-    });
-    const std::vector<unc::input_quantity> in{unc::normal_input("V", 4.999, 0.0032),
-                                              unc::normal_input("I", 0.019661, 9.5e-6),
-                                              unc::normal_input("phi", 1.04446, 0.00075)};
-    auto r = unc::square_matrix::identity(3);
-    r.set_symmetric(0, 1, -0.36);
-    r.set_symmetric(0, 2, 0.86);
-    r.set_symmetric(1, 2, -0.65);
+    const auto model = unc::vectors::impedance_model();
+    const auto in = unc::vectors::impedance_inputs();
+    const auto r = unc::vectors::impedance_correlation();
     const auto mc = unc::monte_carlo(model, in, r, {.trials = 1'000'000, .seed = 42});
     EXPECT_NEAR(mc.outputs[0].standard_uncertainty, 0.0699787, 0.0699787 * 0.004);
     EXPECT_NEAR(mc.outputs[1].standard_uncertainty, 0.295717, 0.295717 * 0.004);

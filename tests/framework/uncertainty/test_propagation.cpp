@@ -7,35 +7,16 @@
 #include <vector>
 
 #include "triaxcal/error.hpp"
+#include "public_vectors.hpp"
 #include "triaxcal/uncertainty.hpp"
 
 namespace unc = triaxcal::uncertainty;
 
 namespace {
 
-/// GUM H.2: resistance, reactance and impedance from V, I and the phase φ.
-unc::measurement_model impedance_model() {
-    return unc::make_model(3, {"R", "X", "Z"}, [](auto x, auto y) {
-        using std::cos;
-        using std::sin;
-        y[0] = x[0] / x[1] * cos(x[2]);
-        y[1] = x[0] / x[1] * sin(x[2]);
-        y[2] = x[0] / x[1];
-    });
-}
-
-std::vector<unc::input_quantity> impedance_inputs() {
-    return {unc::normal_input("V", 4.999, 0.0032), unc::normal_input("I", 0.019661, 9.5e-6),
-            unc::normal_input("phi", 1.04446, 0.00075)};
-}
-
-unc::square_matrix impedance_correlation() {
-    auto r = unc::square_matrix::identity(3);
-    r.set_symmetric(0, 1, -0.36);
-    r.set_symmetric(0, 2, 0.86);
-    r.set_symmetric(1, 2, -0.65);
-    return r;
-}
+using unc::vectors::impedance_correlation;
+using unc::vectors::impedance_inputs;
+using unc::vectors::impedance_model;
 
 }  // namespace
 
