@@ -42,6 +42,13 @@ TRIAXCAL_API std::vector<frequency_amplitudes> amplitudes_by_frequency(const rec
 /// be used; false means unit weights (noise-free data: 1/0 would make one record all there is).
 TRIAXCAL_API std::array<bool, 3> noise_weighted_axes(std::span<const record_amplitudes> amplitudes);
 
+/// "<method> at <f> Hz: ", the start of every analysis_error a method raises about one frequency.
+TRIAXCAL_API std::string analysis_context(const std::string& method, double frequency_hz);
+/// What every estimator core checks first: one nominal mounting per record, and at least one
+/// record. Throws analysis_error ("<method> at <f> Hz: 4 records but 3 mountings").
+TRIAXCAL_API void require_mounting_per_record(const std::string& method, double frequency_hz,
+                                              std::size_t records, std::size_t mountings);
+
 /// The method parameter `estimator` ("sine-fit", "dft-hann", "dft-flattop", "dft-rectangular")
 /// as an amplitude_estimator; "sine-fit" when the parameter is absent. Throws triaxcal::error
 /// naming the parameter on any other value.

@@ -60,6 +60,21 @@ std::array<bool, 3> noise_weighted_axes(std::span<const record_amplitudes> ampli
     return weighted;
 }
 
+std::string analysis_context(const std::string& method, double frequency_hz) {
+    std::ostringstream o;
+    o << method << " at " << frequency_hz << " Hz: ";
+    return o.str();
+}
+
+void require_mounting_per_record(const std::string& method, double frequency_hz,
+                                 std::size_t records, std::size_t mountings) {
+    if (records == mountings && records > 0) return;
+    std::ostringstream o;
+    o << analysis_context(method, frequency_hz) << records << " records but " << mountings
+      << " mountings";
+    throw analysis_error(o.str());
+}
+
 amplitude_estimator estimator_parameter(const parameter_map& params) {
     const std::string name = params.string_or("estimator", "sine-fit");
     if (name == "sine-fit") return amplitude_estimator::sine_fit;

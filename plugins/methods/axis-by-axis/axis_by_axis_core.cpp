@@ -13,11 +13,7 @@ namespace {
 
 constexpr const char* axis_names[] = {"x", "y", "z"};
 
-std::string prefix(double frequency_hz) {
-    std::ostringstream o;
-    o << "axis-by-axis at " << frequency_hz << " Hz: ";
-    return o.str();
-}
+std::string prefix(double frequency_hz) { return analysis_context("axis-by-axis", frequency_hz); }
 
 /// The DUT axis (0–2) a nominal motion lies along, or −1. Nominal mountings are exact unit
 /// vectors, so the tolerance only absorbs rounding (e.g. of a record set read back from text).
@@ -35,12 +31,7 @@ int aligned_axis(const vec3& motion) {
 void estimate_axis_by_axis(std::span<const record_amplitudes> amplitudes,
                            std::span<const mounting> mountings, const record_set_header& header,
                            double frequency_hz, axis_by_axis_estimate& out) {
-    if (amplitudes.size() != mountings.size()) {
-        std::ostringstream o;
-        o << prefix(frequency_hz) << amplitudes.size() << " records but " << mountings.size()
-          << " mountings";
-        throw analysis_error(o.str());
-    }
+    require_mounting_per_record("axis-by-axis", frequency_hz, amplitudes.size(), mountings.size());
     out = axis_by_axis_estimate{};
     out.frequency_hz = frequency_hz;
     out.records = static_cast<int>(amplitudes.size());

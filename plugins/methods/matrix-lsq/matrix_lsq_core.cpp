@@ -24,11 +24,7 @@ constexpr double rank_tolerance = 1e-6;
 /// singular values differ by more than 1e6, the same tolerance as for the motion directions.
 constexpr double normal_rcond_tolerance = rank_tolerance * rank_tolerance;
 
-std::string prefix(double frequency_hz) {
-    std::ostringstream o;
-    o << "matrix-lsq at " << frequency_hz << " Hz: ";
-    return o.str();
-}
+std::string prefix(double frequency_hz) { return analysis_context("matrix-lsq", frequency_hz); }
 
 std::string direction(const Vector3d& v) {
     std::ostringstream o;
@@ -153,12 +149,7 @@ void estimate_matrix_lsq(std::span<const record_amplitudes> amplitudes,
                          std::span<const mounting> mountings, const record_set_header& header,
                          double frequency_hz, const matrix_lsq_options& options,
                          matrix_lsq_estimate& out) {
-    if (amplitudes.size() != mountings.size()) {
-        std::ostringstream o;
-        o << prefix(frequency_hz) << amplitudes.size() << " records but " << mountings.size()
-          << " mountings";
-        throw analysis_error(o.str());
-    }
+    require_mounting_per_record("matrix-lsq", frequency_hz, amplitudes.size(), mountings.size());
     out = matrix_lsq_estimate{};
     out.frequency_hz = frequency_hz;
     out.records = static_cast<int>(amplitudes.size());

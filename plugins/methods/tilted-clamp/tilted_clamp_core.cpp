@@ -13,11 +13,7 @@ namespace {
 
 constexpr const char* axis_names[] = {"x", "y", "z"};
 
-std::string prefix(double frequency_hz) {
-    std::ostringstream o;
-    o << "tilted-clamp at " << frequency_hz << " Hz: ";
-    return o.str();
-}
+std::string prefix(double frequency_hz) { return analysis_context("tilted-clamp", frequency_hz); }
 
 std::string describe(const mounting& m) {
     std::ostringstream o;
@@ -35,12 +31,7 @@ constexpr double min_projection = 1e-6;
 void estimate_tilted_clamp(std::span<const record_amplitudes> amplitudes,
                            std::span<const mounting> mountings, const record_set_header& header,
                            double frequency_hz, tilted_clamp_estimate& out) {
-    if (amplitudes.size() != mountings.size() || amplitudes.empty()) {
-        std::ostringstream o;
-        o << prefix(frequency_hz) << amplitudes.size() << " records but " << mountings.size()
-          << " mountings";
-        throw analysis_error(o.str());
-    }
+    require_mounting_per_record("tilted-clamp", frequency_hz, amplitudes.size(), mountings.size());
     out = tilted_clamp_estimate{};
     out.frequency_hz = frequency_hz;
     out.records = static_cast<int>(amplitudes.size());
