@@ -20,7 +20,7 @@ install(DIRECTORY include/triaxcal DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # triaxcal_host: everything the host program does (registry, loaders, sequencer, record sets,
 # commands). Not part of the SDK; static, linked into the triaxcal executable and the tests.
 file(GLOB host_sources CONFIGURE_DEPENDS
-  src/input/*.cpp src/registry/*.cpp src/procedure/*.cpp src/sequencer/*.cpp src/recordset/*.cpp src/cli/*.cpp src/lua/*.cpp)
+  src/input/*.cpp src/budget/*.cpp src/registry/*.cpp src/procedure/*.cpp src/sequencer/*.cpp src/recordset/*.cpp src/cli/*.cpp src/lua/*.cpp)
 list(FILTER host_sources EXCLUDE REGEX ".*/cli/main\\.cpp$")
 add_library(triaxcal_host STATIC ${host_sources})
 target_include_directories(triaxcal_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -1,14 +1,27 @@
 #pragma once
 /// A calibration method: an estimator from records to a sensitivity matrix per frequency.
 /// It sees only records (never instruments) and is built as a plugin of kind "method".
+#include <array>
 #include <memory>
+#include <span>
 #include <vector>
 
+#include "triaxcal/geometry.hpp"
 #include "triaxcal/parameters.hpp"
 #include "triaxcal/record.hpp"
 #include "triaxcal/result.hpp"
+#include "triaxcal/signal.hpp"
 
 namespace triaxcal {
+
+/// What a method's estimator gives at one frequency from per-record amplitudes: the in-phase
+/// parameters it determines. Fixed-size, so re-estimating allocates nothing.
+struct point_estimate {
+    mat3 sensitivity{};                               ///< Re S (row = output axis)
+    std::array<std::array<bool, 3>, 3> determined{};  ///< which entries the method determines
+    vec3 offset{0, 0, 0};
+    bool has_offset = false;
+};
 
 class TRIAXCAL_API method {
 public:
@@ -17,6 +30,17 @@ public:
     /// default filled in. Throws analysis_error with a reason the data cannot support.
     virtual std::vector<calibration_point> analyze(const record_set& records,
                                                    const parameter_map& params) = 0;
+
+    /// The method's estimator alone, at one frequency: `amplitudes[k]` was
+    /// measured at nominal mounting `mountings[k]`. The host re-runs it on amplitudes it
+    /// synthesises at perturbed mountings (angle sensitivity coefficients) and on perturbed
+    /// amplitudes (Monte Carlo), so it must be the same estimator analyze() applies and should
+    /// not allocate. The default throws analysis_error: the method exposes no estimator, and its
+    /// results carry only the uncertainty its own covariance gives.
+    virtual void estimate(const record_set_header& header, double frequency_hz,
+                          std::span<const record_amplitudes> amplitudes,
+                          std::span<const mounting> mountings, const parameter_map& params,
+                          point_estimate& out);
 };
 
 using method_factory = std::unique_ptr<method> (*)();

@@ -1,5 +1,6 @@
 #pragma once
-/// Calibration results (format triaxcal-results/1, see docs/results-format.md).
+/// Calibration results (format triaxcal-results/2, see docs/results-format.md).
+#include <cstddef>
 #include <array>
 #include <optional>
 #include <string>
@@ -14,6 +15,61 @@ enum class verdict { not_set, pass, inconclusive, fail, aborted, error };
 TRIAXCAL_API const char* to_string(verdict v);
 
 using optional_mat3 = std::array<std::array<std::optional<double>, 3>, 3>;
+
+/// One axis of one row of an uncertainty budget: the sensitivity coefficient c (of the relative
+/// main sensitivity to the input, 1 for a contribution stated relative to it) and c·u(x).
+struct budget_entry {
+    double sensitivity_coefficient = 1;
+    double relative_standard = 0;   ///< fraction of the main sensitivity (0.012, not 1.2 %)
+};
+
+/// A row of the budget (the paper's Table 1): a source, how it was evaluated, per DUT axis.
+struct budget_row {
+    std::string source;
+    std::string evaluation;         ///< "type-b" (declared), "type-a" (repeats), "fit", "model"
+    std::string distribution;       ///< "normal", "rectangular", …
+    double divisor = 1;
+    double dof = 0;                 ///< degrees of freedom of u (≤ 0: infinite)
+    std::string note;               ///< e.g. the angle tolerance and how mountings share it
+    std::array<std::optional<budget_entry>, 3> axes;  ///< empty: not applicable to that axis
+};
+
+/// The combined uncertainty of one main sensitivity.
+struct axis_uncertainty {
+    double relative_standard = 0;   ///< u_c(S_ii) / S_ii
+    double effective_dof = 0;       ///< Welch–Satterthwaite (≤ 0: infinite)
+    double coverage_factor = 2;
+    double expanded_relative = 0;   ///< k·u_c / S_ii
+};
+
+/// The uncertainty of a transverse sensitivity the method determines, in the sensitivity unit.
+struct entry_uncertainty {
+    double standard = 0;
+    double effective_dof = 0;       ///< ≤ 0: infinite
+    double coverage_factor = 2;
+    double expanded = 0;
+};
+
+/// JCGM 101 §8 check of one main sensitivity's GUM interval against Monte Carlo.
+struct monte_carlo_check {
+    double relative_standard = 0;   ///< of the Monte Carlo values
+    double low = 0, high = 0;       ///< probabilistically symmetric interval, sensitivity unit
+    double delta = 0, d_low = 0, d_high = 0;
+    bool passed = false;
+};
+
+struct point_uncertainty {
+    double coverage_probability = 0.9545;  ///< NaN when a fixed coverage factor was used
+    std::array<std::optional<axis_uncertainty>, 3> main;
+    std::vector<budget_row> budget;
+    std::array<std::array<std::optional<entry_uncertainty>, 3>, 3> transverse{};
+    /// Covariance of the method's parameters (`parameters` of the point) from every
+    /// contribution the method's model propagates; empty when the method gives none.
+    std::vector<double> covariance;
+    std::size_t monte_carlo_trials = 0;    ///< 0: no Monte Carlo validation was run
+    std::array<std::optional<monte_carlo_check>, 3> monte_carlo;
+    std::vector<std::string> notes;
+};
 
 /// One frequency of a calibration.
 struct calibration_point {
@@ -33,10 +89,12 @@ struct calibration_point {
     /// (e.g. "S_xx", …, "q_z"); empty when the method has none.
     std::vector<std::string> parameters;
     std::vector<double> covariance;
+    /// Filled by the host from the bench's budget and the method's model (not by the method).
+    std::optional<point_uncertainty> uncertainty;
 };
 
 struct calibration_result {
-    std::string format = "triaxcal-results/1";
+    std::string format = "triaxcal-results/2";
     std::string method;
     std::string dut_id;
     std::string unit;          ///< sensitivity unit: "<output unit> per m/s^2"

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <functional>
 #include <fstream>
 #include <iostream>
 #include <sstream>
@@ -33,6 +34,10 @@ commands:
       check a procedure (with its bench and DUT), a bench or a DUT file; nothing moves
   analyze DIR --method ID [--out DIR2] [--param NAME=VALUE]... [--report ID]...
       analyse a record set offline
+  budget FILE --method ID [--format table|json]
+      print a bench's uncertainty budget for a method (docs/uncertainty.md)
+  compare RESULTS RESULTS... [--format table|json]
+      normalised errors E_n between results.json files, per axis and frequency
   plugins
       list the plugins found (id, kind, version, path)
   version
@@ -56,9 +61,10 @@ void print_diagnostics(const validation_error& e, std::ostream& err) {
     err << e.diagnostics().size() << (e.diagnostics().size() == 1 ? " error" : " errors") << '\n';
 }
 
+}  // namespace
+
 /// Shared handling of the errors every command can meet.
-template <class F>
-int guarded(std::ostream& err, F&& f) {
+int guarded_command(std::ostream& err, const std::function<int()>& f) {
     try {
         return f();
     } catch (const validation_error& e) {
@@ -74,6 +80,13 @@ int guarded(std::ostream& err, F&& f) {
         err << "error: " << e.what() << '\n';
         return sequencer::exit_error;
     }
+}
+
+namespace {
+
+template <class F>
+int guarded(std::ostream& err, F&& f) {
+    return guarded_command(err, std::function<int()>(std::forward<F>(f)));
 }
 
 }  // namespace
@@ -203,6 +216,8 @@ int main(const std::vector<std::string>& args, std::istream& in, std::ostream& o
     if (cmd == "validate") return validate(rest, out, err);
     if (cmd == "analyze") return analyze(rest, out, err);
     if (cmd == "plugins") return plugins(rest, out, err);
+    if (cmd == "budget") return budget(rest, out, err);
+    if (cmd == "compare") return compare(rest, out, err);
     if (cmd == "version" || cmd == "--version") {
         out << "triaxcal " << TRIAXCAL_VERSION << '\n';
         return sequencer::exit_pass;

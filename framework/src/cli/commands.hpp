@@ -1,5 +1,6 @@
 #pragma once
 /// The triaxcal command line (docs/cli.md). Each command returns the process exit code.
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -13,5 +14,10 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
 int validate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int analyze(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
 int plugins(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int budget(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int compare(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// Runs a command body, turning the errors every command can meet into messages and exit codes.
+int guarded_command(std::ostream& err, const std::function<int()>& body);
 
 }  // namespace triaxcal::cli

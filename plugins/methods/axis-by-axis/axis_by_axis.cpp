@@ -11,6 +11,15 @@ public:
                                            const parameter_map& params) override {
         return analyze_axis_by_axis(records, params);
     }
+
+    void estimate(const record_set_header& header, double frequency_hz,
+                  std::span<const record_amplitudes> amplitudes,
+                  std::span<const mounting> mountings, const parameter_map&,
+                  point_estimate& out) override {
+        axis_by_axis_estimate e;
+        estimate_axis_by_axis(amplitudes, mountings, header, frequency_hz, e);
+        to_point_estimate(e, out);
+    }
 };
 
 }  // namespace triaxcal::methods

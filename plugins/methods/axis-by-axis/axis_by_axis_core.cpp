@@ -141,3 +141,16 @@ calibration_point to_calibration_point(const axis_by_axis_estimate& e) {
 }
 
 }  // namespace triaxcal::methods
+
+namespace triaxcal::methods {
+
+void to_point_estimate(const axis_by_axis_estimate& e, point_estimate& out) {
+    out = point_estimate{};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            out.sensitivity[i][j] = e.sensitivity[i][j].real();
+            out.determined[i][j] = true;
+        }
+}
+
+}  // namespace triaxcal::methods

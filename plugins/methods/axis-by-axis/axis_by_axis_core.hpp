@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "triaxcal/geometry.hpp"
+#include "triaxcal/method.hpp"
 #include "triaxcal/parameters.hpp"
 #include "triaxcal/record.hpp"
 #include "triaxcal/result.hpp"
@@ -42,6 +43,9 @@ void estimate_axis_by_axis(std::span<const record_amplitudes> amplitudes,
 /// The estimate as the results record reports it (condition number 1: each entry is a
 /// one-unknown fit).
 calibration_point to_calibration_point(const axis_by_axis_estimate& e);
+
+/// The in-phase parameters as method::estimate returns them.
+void to_point_estimate(const axis_by_axis_estimate& e, point_estimate& out);
 
 /// The whole method: group by frequency, estimate amplitudes (`estimator` parameter), estimate.
 std::vector<calibration_point> analyze_axis_by_axis(const record_set& records,

@@ -11,6 +11,17 @@ public:
                                            const parameter_map& params) override {
         return analyze_matrix_lsq(records, params);
     }
+
+    void estimate(const record_set_header& header, double frequency_hz,
+                  std::span<const record_amplitudes> amplitudes,
+                  std::span<const mounting> mountings, const parameter_map& params,
+                  point_estimate& out) override {
+        matrix_lsq_options options;
+        options.max_condition = params.number_or("max_condition", options.max_condition);
+        matrix_lsq_estimate e;
+        estimate_matrix_lsq(amplitudes, mountings, header, frequency_hz, options, e);
+        to_point_estimate(e, out);
+    }
 };
 
 }  // namespace triaxcal::methods

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "triaxcal/geometry.hpp"
+#include "triaxcal/method.hpp"
 #include "triaxcal/parameters.hpp"
 #include "triaxcal/record.hpp"
 #include "triaxcal/result.hpp"
@@ -53,6 +54,9 @@ void estimate_matrix_lsq(std::span<const record_amplitudes> amplitudes,
 
 /// The estimate as the results record reports it (signed modulus, phase, named covariance).
 calibration_point to_calibration_point(const matrix_lsq_estimate& e);
+
+/// The in-phase parameters as method::estimate returns them.
+void to_point_estimate(const matrix_lsq_estimate& e, point_estimate& out);
 
 /// The whole method: group the records by frequency, estimate amplitudes with the `estimator`
 /// parameter, and estimate each frequency (`max_condition` parameter, default 100).

@@ -31,3 +31,18 @@ calibration_point to_calibration_point(const matrix_lsq_estimate& e) {
 }
 
 }  // namespace triaxcal::methods
+
+namespace triaxcal::methods {
+
+void to_point_estimate(const matrix_lsq_estimate& e, point_estimate& out) {
+    out = point_estimate{};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            out.sensitivity[i][j] = e.sensitivity[i][j].real();
+            out.determined[i][j] = true;
+        }
+    out.offset = e.offset;
+    out.has_offset = e.has_offset;
+}
+
+}  // namespace triaxcal::methods

@@ -2,7 +2,7 @@ format: triaxcal-plugin/1
 id: matrix-lsq
 kind: method
 version: 1.0.0
-abi: "1.0"
+abi: "2.0"
 library: triaxcal_matrix_lsq
 description: "Method 3 (D'Emilia et al. 2018, Eqs. 7-10): sensitivity matrix S and offsets q by weighted least squares over 4+ positions"
 mountings:

@@ -11,6 +11,15 @@ public:
                                            const parameter_map& params) override {
         return analyze_tilted_clamp(records, params);
     }
+
+    void estimate(const record_set_header& header, double frequency_hz,
+                  std::span<const record_amplitudes> amplitudes,
+                  std::span<const mounting> mountings, const parameter_map&,
+                  point_estimate& out) override {
+        tilted_clamp_estimate e;
+        estimate_tilted_clamp(amplitudes, mountings, header, frequency_hz, e);
+        to_point_estimate(e, out);
+    }
 };
 
 }  // namespace triaxcal::methods

@@ -135,3 +135,15 @@ calibration_point to_calibration_point(const tilted_clamp_estimate& e) {
 }
 
 }  // namespace triaxcal::methods
+
+namespace triaxcal::methods {
+
+void to_point_estimate(const tilted_clamp_estimate& e, point_estimate& out) {
+    out = point_estimate{};
+    for (int i = 0; i < 3; ++i) {
+        out.sensitivity[i][i] = e.main[i].real();
+        out.determined[i][i] = true;
+    }
+}
+
+}  // namespace triaxcal::methods

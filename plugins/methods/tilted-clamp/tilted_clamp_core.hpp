@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "triaxcal/geometry.hpp"
+#include "triaxcal/method.hpp"
 #include "triaxcal/parameters.hpp"
 #include "triaxcal/record.hpp"
 #include "triaxcal/result.hpp"
@@ -43,6 +44,9 @@ void estimate_tilted_clamp(std::span<const record_amplitudes> amplitudes,
 /// The estimate as the results record reports it: off-diagonal entries empty (not determined),
 /// condition number 1.
 calibration_point to_calibration_point(const tilted_clamp_estimate& e);
+
+/// The in-phase parameters as method::estimate returns them.
+void to_point_estimate(const tilted_clamp_estimate& e, point_estimate& out);
 
 /// The whole method: group by frequency, estimate amplitudes (`estimator` parameter), estimate.
 std::vector<calibration_point> analyze_tilted_clamp(const record_set& records,

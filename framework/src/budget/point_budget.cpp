@@ -1,0 +1,148 @@
+#include "budget/point_budget.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "budget/prior_transverse.hpp"
+#include "budget/rows.hpp"
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::budget {
+
+namespace u = uncertainty;
+
+estimator_function method_estimator(method& m, const std::string& method_id,
+                                    const parameter_map& params) {
+    return [&m, method_id, params](const point_data& d, std::span<const record_amplitudes> a,
+                                   std::span<const mounting> ms, point_estimate& out) {
+        try {
+            m.estimate(d.header, d.frequency_hz, a, ms, params, out);
+        } catch (...) {
+            rethrow_as_framework_error("method " + method_id);
+        }
+    };
+}
+
+void synthesize(const point_data& data, const point_estimate& e, std::span<const mounting> actual,
+                std::vector<record_amplitudes>& out) {
+    out.resize(data.amplitudes.size());
+    const double g = data.header.gravity_mps2;
+    for (std::size_t k = 0; k < data.amplitudes.size(); ++k) {
+        record_amplitudes r = data.amplitudes[k];
+        const mounting& m = actual[k];
+        for (int i = 0; i < 3; ++i) {
+            double transfer = 0, dc = e.has_offset ? e.offset[static_cast<std::size_t>(i)] : 0.0;
+            for (int j = 0; j < 3; ++j) {
+                const double s = e.determined[i][j] ? e.sensitivity[i][j] : 0.0;
+                transfer += s * m.motion[static_cast<std::size_t>(j)];
+                dc += s * g * m.up[static_cast<std::size_t>(j)];
+            }
+            r.dut[static_cast<std::size_t>(i)] = transfer * r.reference_accel;
+            r.dut_dc[static_cast<std::size_t>(i)] = data.header.dc_response ? dc : 0.0;
+        }
+        out[k] = r;
+    }
+}
+
+std::vector<int> clamp_positions(std::span<const mounting> mountings, int& count) {
+    std::vector<int> position(mountings.size(), -1);
+    std::vector<const mounting*> seen;
+    for (std::size_t k = 0; k < mountings.size(); ++k) {
+        const mounting& m = mountings[k];
+        if (m.fixture != fixture_kind::clamp) continue;
+        int found = -1;
+        for (std::size_t p = 0; p < seen.size() && found < 0; ++p)
+            if (seen[p]->theta_deg == m.theta_deg && seen[p]->alpha_deg == m.alpha_deg)
+                found = static_cast<int>(p);
+        if (found < 0) {
+            found = static_cast<int>(seen.size());
+            seen.push_back(&m);
+        }
+        position[k] = found;
+    }
+    count = static_cast<int>(seen.size());
+    return position;
+}
+
+point_data nominal_point(const method_budget& b, double frequency_hz) {
+    point_data d;
+    d.frequency_hz = frequency_hz;
+    d.header.dc_response = b.dc_response;
+    d.header.nominal_sensitivity = 1.0;
+    point_estimate identity;
+    for (int i = 0; i < 3; ++i) {
+        identity.sensitivity[i][i] = 1.0;
+        for (int j = 0; j < 3; ++j) identity.determined[i][j] = true;
+    }
+    for (const mounting& m : b.mountings) {
+        record_amplitudes r;
+        r.frequency_hz = frequency_hz;
+        r.dut_frequency_hz = frequency_hz;
+        r.reference_accel = {1.0, 0.0};
+        r.reference_samples = 1000;
+        r.dut_samples = 1000;
+        d.amplitudes.push_back(r);
+        d.mountings.push_back(m);
+        d.repeats.push_back(0);
+    }
+    synthesize(d, identity, d.mountings, d.amplitudes);
+    return d;
+}
+
+point_uncertainty evaluate_point(const point_data& data, const estimator_function& estimate,
+                                 const method_budget* budget, const calibration_point& point,
+                                 const evaluation_options& options) {
+    point_uncertainty out;
+    out.coverage_probability = options.coverage_factor ? std::nan("") : options.coverage_probability;
+    point_estimate e0;
+    estimate(data, data.amplitudes, data.mountings, e0);
+    row_builder rows(e0, point);
+
+    // Random effects: Type A over the repeats when there are two or more, else the declared
+    // repeatability, else the fit's own noise (with its offset–sensitivity part split off).
+    const bool type_a = rows.add_repeatability(data, estimate);
+    bool declared_repeatability = false;
+    if (budget)
+        for (const relative_contribution& c : budget->contributions) {
+            const bool is_repeatability = c.source == repeatability_source;
+            if (is_repeatability && type_a) {
+                out.notes.push_back("repeatability: declared value replaced by the Type A evaluation "
+                                    "of this run's repeats");
+                continue;
+            }
+            declared_repeatability = declared_repeatability || is_repeatability;
+            rows.add_declared(c);
+        }
+    const bool fit_offset = rows.add_fit_rows(!type_a && !declared_repeatability, !type_a);
+    if (budget && budget->offset && !fit_offset && e0.has_offset == false && !point.parameters.empty())
+        out.notes.push_back("offset effect: the method fits no offsets for this DUT; row omitted");
+    else if (budget && budget->offset && !fit_offset)
+        rows.add_declared(*budget->offset);
+
+    // Mounting angles, through the estimator at the actual mountings.
+    if (budget && (budget->alpha || budget->theta)) {
+        int positions = 0;
+        const std::vector<int> position = clamp_positions(data.mountings, positions);
+        if (positions == 0)
+            out.notes.push_back("angles: no clamp mounting in this point; angle rows not applicable");
+        if (budget->alpha && positions > 0)
+            rows.add_angle("angle α", *budget->alpha, angle_jacobians(data, estimate, e0, position,
+                                                                     positions, angle_kind::alpha));
+        if (budget->theta && positions > 0)
+            rows.add_angle("angle θ", *budget->theta, angle_jacobians(data, estimate, e0, position,
+                                                                     positions, angle_kind::theta));
+    }
+    if (budget && budget->transverse) {
+        if (budget->transverse->declared) {
+            rows.add_declared(*budget->transverse->declared);
+        } else if (!data.mountings.empty()) {
+            rows.add_row(prior_transverse_row(budget->transverse->prior_results, data.frequency_hz,
+                                              data.mountings.front(), e0));
+        }
+    }
+    rows.finish(options, out);
+    return out;
+}
+
+}  // namespace triaxcal::budget

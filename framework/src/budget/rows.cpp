@@ -1,0 +1,334 @@
+#include "budget/rows.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <set>
+
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::budget {
+
+namespace u = uncertainty;
+
+namespace {
+
+/// Central-difference step: truncation ~h²·S''' and rounding ~ε/h are both ≲ 1e-10 relative.
+constexpr double step_rad = 1e-5;
+constexpr double rad_to_deg = 180.0 / std::numbers::pi;
+const char* const axis_name = "xyz";
+
+double dof_or_infinite(double dof) { return dof > 0 ? dof : u::infinite_dof; }
+double stored_dof(double dof) { return std::isfinite(dof) ? dof : 0.0; }
+
+mounting perturbed(const mounting& m, angle_kind kind, double delta_rad) {
+    const double d = delta_rad * rad_to_deg;
+    mounting p = kind == angle_kind::alpha ? clamp_mounting(m.theta_deg, m.alpha_deg + d)
+                                           : clamp_mounting(m.theta_deg + d, m.alpha_deg);
+    p.label = m.label;
+    return p;
+}
+
+parameter_gradient flatten(const point_estimate& e) {
+    parameter_gradient g{};
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) g[static_cast<std::size_t>(3 * i + j)] = e.sensitivity[i][j];
+        g[static_cast<std::size_t>(9 + i)] = e.offset[static_cast<std::size_t>(i)];
+    }
+    return g;
+}
+
+/// The coefficient of one quantity over the positions, by how the positions share the error.
+double combine(const std::vector<double>& c, angle_correlation how) {
+    double sum = 0, abs_sum = 0, squares = 0;
+    for (double v : c) {
+        sum += v;
+        abs_sum += std::abs(v);
+        squares += v * v;
+    }
+    // The magnitude follows the rule; the sign is that of the summed effect, so that for one
+    // position every rule gives the signed derivative (the paper's Eqs. 13-17 up to the sign
+    // they drop).
+    switch (how) {
+        case angle_correlation::common: return sum;
+        case angle_correlation::bound: return std::copysign(abs_sum, sum);
+        case angle_correlation::independent: return std::copysign(std::sqrt(squares), sum);
+    }
+    return std::copysign(std::sqrt(squares), sum);
+}
+
+}  // namespace
+
+std::vector<parameter_gradient> angle_jacobians(const point_data& data,
+                                                const estimator_function& estimate,
+                                                const point_estimate& e0,
+                                                const std::vector<int>& position, int positions,
+                                                angle_kind kind) {
+    std::vector<parameter_gradient> out(static_cast<std::size_t>(positions));
+    std::vector<mounting> actual = data.mountings;
+    std::vector<record_amplitudes> synthetic;
+    point_estimate plus, minus;
+    for (int p = 0; p < positions; ++p) {
+        for (int side = 0; side < 2; ++side) {
+            const double delta = side == 0 ? step_rad : -step_rad;
+            for (std::size_t k = 0; k < actual.size(); ++k)
+                actual[k] = position[k] == p ? perturbed(data.mountings[k], kind, delta)
+                                             : data.mountings[k];
+            synthesize(data, e0, actual, synthetic);
+            estimate(data, synthetic, data.mountings, side == 0 ? plus : minus);
+        }
+        const parameter_gradient a = flatten(plus), b = flatten(minus);
+        for (std::size_t n = 0; n < 12; ++n)
+            out[static_cast<std::size_t>(p)][n] = (a[n] - b[n]) / (2 * step_rad);
+    }
+    return out;
+}
+
+row_builder::row_builder(const point_estimate& e0, const calibration_point& point)
+    : e0_(e0), point_(point), covariance_(point.parameters.size() * point.parameters.size(), 0.0) {}
+
+int row_builder::parameter(const std::string& name) const {
+    for (std::size_t i = 0; i < point_.parameters.size(); ++i)
+        if (point_.parameters[i] == name) return static_cast<int>(i);
+    return -1;
+}
+
+void row_builder::add_transverse(int i, int j, double standard, double dof) {
+    if (i != j && e0_.determined[i][j]) transverse_[i][j].emplace_back(standard, dof);
+}
+
+void row_builder::add_covariance(const std::vector<double>& g, double variance) {
+    const std::size_t n = point_.parameters.size();
+    for (std::size_t a = 0; a < n; ++a)
+        for (std::size_t b = 0; b < n; ++b) covariance_[a * n + b] += g[a] * g[b] * variance;
+}
+
+bool row_builder::add_repeatability(const point_data& data, const estimator_function& estimate) {
+    const std::set<int> repeats(data.repeats.begin(), data.repeats.end());
+    if (repeats.size() < 2) return false;
+    std::vector<point_estimate> per_repeat;
+    for (int r : repeats) {
+        std::vector<record_amplitudes> a;
+        std::vector<mounting> m;
+        for (std::size_t k = 0; k < data.amplitudes.size(); ++k)
+            if (data.repeats[k] == r) {
+                a.push_back(data.amplitudes[k]);
+                m.push_back(data.mountings[k]);
+            }
+        point_estimate e;
+        try {
+            estimate(data, a, m, e);
+        } catch (const analysis_error& ex) {
+            notes_.push_back(std::string("repeatability: repeat ") + std::to_string(r) +
+                             " alone cannot be estimated (" + ex.what() + "); no Type A row");
+            return false;
+        }
+        per_repeat.push_back(e);
+    }
+    const double n = static_cast<double>(per_repeat.size());
+    budget_row row{"repeatability", "type-a", "normal", 1, n - 1,
+                   "s/√n over " + std::to_string(per_repeat.size()) + " repeats", {}};
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            if (!e0_.determined[i][j]) continue;
+            std::vector<double> obs;
+            for (const point_estimate& e : per_repeat) obs.push_back(e.sensitivity[i][j]);
+            const u::input_quantity q = u::type_a("S", obs);
+            if (i == j && has_main(i))
+                row.axes[static_cast<std::size_t>(i)] = budget_entry{1, q.standard_uncertainty / std::abs(main(i))};
+            add_transverse(i, j, q.standard_uncertainty, n - 1);
+        }
+    rows_.push_back(row);
+    // Sample covariance of the parameter vectors, divided by n: the covariance of their mean.
+    const std::size_t np = point_.parameters.size();
+    std::vector<parameter_gradient> v;
+    for (const point_estimate& e : per_repeat) v.push_back(flatten(e));
+    const parameter_gradient mean_all = flatten(e0_);
+    std::vector<int> index(np);
+    for (std::size_t a = 0; a < np; ++a) {
+        const std::string& name = point_.parameters[a];
+        index[a] = name[0] == 'q' ? 9 + (name[2] - 'x') : 3 * (name[2] - 'x') + (name[3] - 'x');
+    }
+    for (std::size_t a = 0; a < np; ++a)
+        for (std::size_t b = 0; b < np; ++b) {
+            double mean_a = 0, mean_b = 0, s = 0;
+            for (const auto& x : v) {
+                mean_a += x[static_cast<std::size_t>(index[a])] / n;
+                mean_b += x[static_cast<std::size_t>(index[b])] / n;
+            }
+            for (const auto& x : v)
+                s += (x[static_cast<std::size_t>(index[a])] - mean_a) *
+                     (x[static_cast<std::size_t>(index[b])] - mean_b);
+            covariance_[a * np + b] += s / (n - 1) / n;
+        }
+    (void)mean_all;
+    return true;
+}
+
+void row_builder::add_declared(const relative_contribution& c) {
+    budget_row row{c.source, "type-b", u::to_string(c.shape), c.divisor, stored_dof(c.dof), "", {}};
+    const auto standard = c.standard();
+    for (int i = 0; i < 3; ++i) {
+        const double ui = standard[static_cast<std::size_t>(i)];
+        if (has_main(i)) row.axes[static_cast<std::size_t>(i)] = budget_entry{1, ui};
+        for (int j = 0; j < 3; ++j) add_transverse(i, j, ui * std::abs(e0_.sensitivity[i][j]), c.dof);
+    }
+    rows_.push_back(row);
+    // A relative effect on output axis i scales that axis's row of S and its offset together.
+    for (int i = 0; i < 3; ++i) {
+        std::vector<double> g(point_.parameters.size(), 0.0);
+        for (std::size_t a = 0; a < g.size(); ++a) {
+            const std::string& name = point_.parameters[a];
+            if (name[2] != axis_name[i]) continue;
+            g[a] = name[0] == 'q' ? e0_.offset[static_cast<std::size_t>(i)]
+                                  : e0_.sensitivity[i][name[3] - 'x'];
+        }
+        const double ui = standard[static_cast<std::size_t>(i)];
+        add_covariance(g, ui * ui);
+    }
+}
+
+bool row_builder::add_fit_rows(bool noise, bool offset) {
+    const std::size_t n = point_.parameters.size();
+    if (n == 0 || point_.covariance.size() != n * n) {
+        if (noise) notes_.push_back("fit noise: the method reports no covariance for this point");
+        return false;
+    }
+    const double dof = point_.dof > 0 ? point_.dof : u::infinite_dof;
+    auto cov = [&](int a, int b) { return point_.covariance[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)]; };
+    const int qx = parameter("q_x"), qy = parameter("q_y"), qz = parameter("q_z");
+    const bool with_offset = offset && qx >= 0 && qy >= 0 && qz >= 0;
+    budget_row noise_row{"fit noise", "fit", "normal", 1, stored_dof(dof),
+                         "from the fit covariance, offsets held at their estimates", {}};
+    budget_row offset_row{"offset effect", "fit", "normal", 1, stored_dof(dof),
+                          "offset–sensitivity correlation of the fit: C_Sq·C_qq⁻¹·C_qS", {}};
+    for (int i = 0; i < 3; ++i) {
+        const int s = parameter(std::string("S_") + axis_name[i] + axis_name[i]);
+        if (s < 0 || !has_main(i)) continue;
+        double v_off = 0;
+        if (with_offset) {
+            // Schur complement: the part of var(S_ii) due to estimating q jointly.
+            const int q[3] = {qx, qy, qz};
+            double a[3][3], b[3];
+            for (int r = 0; r < 3; ++r) {
+                b[r] = cov(q[r], s);
+                for (int c = 0; c < 3; ++c) a[r][c] = cov(q[r], q[c]);
+            }
+            const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
+                               a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
+                               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
+            if (det > 0) {
+                double x[3];
+                for (int c = 0; c < 3; ++c) {
+                    double m[3][3];
+                    for (int r = 0; r < 3; ++r)
+                        for (int k = 0; k < 3; ++k) m[r][k] = k == c ? b[r] : a[r][k];
+                    x[c] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                            m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) / det;
+                }
+                v_off = std::max(0.0, b[0] * x[0] + b[1] * x[1] + b[2] * x[2]);
+            }
+        }
+        const double var = cov(s, s);
+        const double rel = 1.0 / std::abs(main(i));
+        if (with_offset) offset_row.axes[static_cast<std::size_t>(i)] = budget_entry{1, std::sqrt(v_off) * rel};
+        if (noise) noise_row.axes[static_cast<std::size_t>(i)] =
+            budget_entry{1, std::sqrt(std::max(0.0, var - (with_offset ? v_off : 0.0))) * rel};
+    }
+    if (noise) {
+        rows_.push_back(noise_row);
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) {
+                const int s = parameter(std::string("S_") + axis_name[i] + axis_name[j]);
+                if (s >= 0) add_transverse(i, j, std::sqrt(cov(s, s)), dof);
+            }
+    }
+    if (with_offset) rows_.push_back(offset_row);
+    for (std::size_t k = 0; k < covariance_.size(); ++k) covariance_[k] += point_.covariance[k];
+    return with_offset;
+}
+
+void row_builder::add_angle(const std::string& source, const angle_tolerance& t,
+                            const std::vector<parameter_gradient>& jacobians) {
+    const double u_angle = t.standard_rad();
+    char note[160];
+    std::snprintf(note, sizeof note, "tolerance ±%g° (%s), %s between %zu clamp position%s",
+                  t.tolerance_deg, u::to_string(t.shape), to_string(t.between_mountings),
+                  jacobians.size(), jacobians.size() == 1 ? "" : "s");
+    budget_row row{source, "model", u::to_string(t.shape), t.divisor, 0, note, {}};
+    auto coefficient = [&](std::size_t index) {
+        std::vector<double> c;
+        for (const auto& g : jacobians) c.push_back(g[index]);
+        return combine(c, t.between_mountings);
+    };
+    for (int i = 0; i < 3; ++i) {
+        if (has_main(i)) {
+            const double c = coefficient(static_cast<std::size_t>(4 * i)) / main(i);
+            row.axes[static_cast<std::size_t>(i)] = budget_entry{c, std::abs(c) * u_angle};
+        }
+        for (int j = 0; j < 3; ++j)
+            add_transverse(i, j, std::abs(coefficient(static_cast<std::size_t>(3 * i + j))) * u_angle,
+                           u::infinite_dof);
+    }
+    rows_.push_back(row);
+    // Covariance: per position (independent), summed (common), or the summed magnitudes (bound).
+    const std::size_t n = point_.parameters.size();
+    auto gradient = [&](const parameter_gradient& g) {
+        std::vector<double> out(n, 0.0);
+        for (std::size_t a = 0; a < n; ++a) {
+            const std::string& name = point_.parameters[a];
+            const int index = name[0] == 'q' ? 9 + (name[2] - 'x') : 3 * (name[2] - 'x') + (name[3] - 'x');
+            out[a] = g[static_cast<std::size_t>(index)];
+        }
+        return out;
+    };
+    if (t.between_mountings == angle_correlation::independent) {
+        for (const auto& g : jacobians) add_covariance(gradient(g), u_angle * u_angle);
+    } else {
+        parameter_gradient total{};
+        for (const auto& g : jacobians)
+            for (std::size_t k = 0; k < 12; ++k)
+                total[k] += t.between_mountings == angle_correlation::bound ? std::abs(g[k]) : g[k];
+        add_covariance(gradient(total), u_angle * u_angle);
+    }
+}
+
+void row_builder::add_row(const budget_row& r) { rows_.push_back(r); }
+
+void row_builder::finish(const evaluation_options& options, point_uncertainty& out) {
+    auto summarize = [&](const std::vector<std::pair<double, double>>& parts, double& uc,
+                         double& dof, double& k) {
+        double sum = 0;
+        std::vector<double> c, d;
+        for (const auto& [v, nu] : parts) {
+            sum += v * v;
+            c.push_back(v);
+            d.push_back(dof_or_infinite(nu));
+        }
+        uc = std::sqrt(sum);
+        dof = uc > 0 ? u::welch_satterthwaite(uc, c, d) : u::infinite_dof;
+        k = options.coverage_factor ? *options.coverage_factor
+                                    : u::coverage_factor(options.coverage_probability, dof);
+    };
+    for (int i = 0; i < 3; ++i) {
+        if (!has_main(i)) continue;
+        std::vector<std::pair<double, double>> parts;
+        for (const budget_row& r : rows_)
+            if (const auto& e = r.axes[static_cast<std::size_t>(i)]) parts.emplace_back(e->relative_standard, r.dof);
+        double uc = 0, dof = 0, k = 2;
+        summarize(parts, uc, dof, k);
+        out.main[static_cast<std::size_t>(i)] = axis_uncertainty{uc, stored_dof(dof), k, k * uc};
+    }
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j) {
+            if (i == j || !e0_.determined[i][j]) continue;
+            double uc = 0, dof = 0, k = 2;
+            summarize(transverse_[i][j], uc, dof, k);
+            out.transverse[i][j] = entry_uncertainty{uc, stored_dof(dof), k, k * uc};
+        }
+    out.budget = rows_;
+    out.covariance = covariance_;
+    out.notes.insert(out.notes.end(), notes_.begin(), notes_.end());
+}
+
+}  // namespace triaxcal::budget

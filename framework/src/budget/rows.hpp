@@ -1,0 +1,62 @@
+#pragma once
+/// Building the rows of one point's budget and combining them (internal to budget/): each row
+/// adds its part to the main sensitivities (relative), to the transverse entries the method
+/// determines (absolute) and to the covariance of the method's parameters.
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "budget/point_budget.hpp"
+
+namespace triaxcal::budget {
+
+enum class angle_kind { alpha, theta };
+
+/// ∂(S, q)/∂angle per clamp position, per radian: 9 entries of S (3i + j) then q (9 + i).
+using parameter_gradient = std::array<double, 12>;
+
+/// Differentiate the estimator with respect to the angle of each clamp position, by central
+/// differences on amplitudes synthesised at the perturbed mountings from the estimate e0.
+std::vector<parameter_gradient> angle_jacobians(const point_data& data,
+                                                const estimator_function& estimate,
+                                                const point_estimate& e0,
+                                                const std::vector<int>& position, int positions,
+                                                angle_kind kind);
+
+class row_builder {
+public:
+    row_builder(const point_estimate& e0, const calibration_point& point);
+
+    /// Type A over the repeats (two or more): returns false (and adds nothing) otherwise.
+    bool add_repeatability(const point_data& data, const estimator_function& estimate);
+    /// A declared relative contribution (c = 1 on the main sensitivity of each axis; a gain-like
+    /// effect on the transverse entries and offsets of that output axis).
+    void add_declared(const relative_contribution& c);
+    /// From the fit covariance: the fit noise row (when `noise`), and the offset–sensitivity
+    /// part of it as its own row (when `offset` and the fit has offsets). Returns whether an
+    /// offset row was added.
+    bool add_fit_rows(bool noise, bool offset);
+    void add_angle(const std::string& source, const angle_tolerance& t,
+                   const std::vector<parameter_gradient>& jacobians);
+    /// A row computed elsewhere (relative on the main sensitivities only).
+    void add_row(const budget_row& r);
+    /// Combine: u_c, Welch–Satterthwaite, k, U per axis; transverse entries; covariance.
+    void finish(const evaluation_options& options, point_uncertainty& out);
+
+private:
+    double main(int i) const { return e0_.sensitivity[i][i]; }
+    bool has_main(int i) const { return e0_.determined[i][i] && main(i) != 0; }
+    void add_transverse(int i, int j, double standard, double dof);
+    int parameter(const std::string& name) const;
+    void add_covariance(const std::vector<double>& gradient, double variance);
+
+    point_estimate e0_;
+    const calibration_point& point_;
+    std::vector<budget_row> rows_;
+    std::array<std::array<std::vector<std::pair<double, double>>, 3>, 3> transverse_{};
+    std::vector<double> covariance_;   ///< n×n over point_.parameters
+    std::vector<std::string> notes_;
+};
+
+}  // namespace triaxcal::budget

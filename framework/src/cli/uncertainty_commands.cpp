@@ -1,0 +1,151 @@
+/// `triaxcal budget` and `triaxcal compare` (docs/cli.md, docs/uncertainty.md).
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+#include "budget/budget_file.hpp"
+#include "budget/budget_report.hpp"
+#include "budget/point_budget.hpp"
+#include "cli/arguments.hpp"
+#include "cli/commands.hpp"
+#include "registry/registry.hpp"
+#include "sequencer/analysis.hpp"
+#include "sequencer/run.hpp"
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::cli {
+
+int budget(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    return guarded_command(err, [&] {
+        const arguments a = parse_arguments(args, {"method", "format"}, {});
+        if (a.positional.size() != 1) throw error("budget needs exactly one budget FILE");
+        const std::string method = a.option("method");
+        if (method.empty()) throw error("budget needs --method ID");
+        const std::string format = a.option("format", "table");
+        if (format != "table" && format != "json")
+            throw error("--format expects table or json, got \"" + format + "\"");
+        const budget::budget_file file = budget::load_budget(a.positional[0]);
+        const budget::method_budget& mb = file.for_method(method);
+        if (mb.mountings.empty())
+            throw error(file.file + ": methods." + method +
+                        ".mountings: needed to evaluate the budget without a run (the mountings "
+                        "the angle tolerances act at)");
+        registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+        const parameter_map params = sequencer::method_parameters(plugins, method, {});
+        auto estimator = plugins.make_method(method);
+        const budget::point_data data = budget::nominal_point(mb);
+        budget::evaluation_options options{file.coverage_probability, file.coverage_factor};
+        const point_uncertainty u = budget::evaluate_point(
+            data, budget::method_estimator(*estimator, method, params), &mb, calibration_point{}, options);
+        if (format == "json") {
+            nlohmann::json j = budget::budget_json(method, u);
+            j["budget_file"] = file.file;
+            if (!file.name.empty()) j["name"] = file.name;
+            out << j.dump(2) << '\n';
+        } else {
+            if (!file.name.empty()) out << file.name << '\n';
+            budget::print_budget_table(out, method, u);
+        }
+        return static_cast<int>(sequencer::exit_pass);
+    });
+}
+
+namespace {
+
+struct compared_result {
+    std::string file;
+    std::string method;
+    nlohmann::json points;
+};
+
+compared_result read_result(const std::string& file) {
+    std::ifstream in(file);
+    if (!in) throw error("cannot read " + file);
+    nlohmann::json j;
+    try {
+        in >> j;
+    } catch (const nlohmann::json::exception& e) {
+        throw error(file + ": not JSON: " + e.what());
+    }
+    const std::string format = j.value("format", "");
+    if (format != "triaxcal-results/2")
+        throw error(file + ": format \"" + format +
+                    "\" carries no uncertainty; compare needs triaxcal-results/2");
+    return {file, j.value("method", ""), j.value("points", nlohmann::json::array())};
+}
+
+/// The main sensitivity S_ii and its expanded uncertainty U at point p, if both are there.
+bool main_with_expanded(const nlohmann::json& p, int i, double& s, double& U) {
+    const auto& v = p["sensitivity"][static_cast<std::size_t>(i)][static_cast<std::size_t>(i)];
+    const char* axes[] = {"x", "y", "z"};
+    if (v.is_null() || !p.contains("uncertainty") || p["uncertainty"].is_null()) return false;
+    const auto& m = p["uncertainty"]["main"];
+    if (!m.contains(axes[i]) || m[axes[i]].is_null()) return false;
+    s = v.get<double>();
+    U = m[axes[i]]["expanded_relative"].get<double>() * std::abs(s);
+    return true;
+}
+
+}  // namespace
+
+int compare(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+    return guarded_command(err, [&] {
+        const arguments a = parse_arguments(args, {"format"}, {});
+        if (a.positional.size() < 2) throw error("compare needs two or more results.json files");
+        const std::string format = a.option("format", "table");
+        if (format != "table" && format != "json")
+            throw error("--format expects table or json, got \"" + format + "\"");
+        std::vector<compared_result> results;
+        for (const auto& f : a.positional) results.push_back(read_result(f));
+        nlohmann::json report = nlohmann::json::array();
+        bool compatible = true;
+        int compared = 0;
+        char buf[256];
+        if (format == "table")
+            out << "normalised errors E_n = |x1 - x2| / sqrt(U1^2 + U2^2) (compatible when |E_n| <= 1)\n";
+        for (std::size_t r1 = 0; r1 < results.size(); ++r1)
+            for (std::size_t r2 = r1 + 1; r2 < results.size(); ++r2) {
+                const auto& A = results[r1];
+                const auto& B = results[r2];
+                if (format == "table")
+                    out << A.file << " (" << A.method << ") vs " << B.file << " (" << B.method << ")\n";
+                for (const auto& pa : A.points)
+                    for (const auto& pb : B.points) {
+                        const double fa = pa.value("frequency_hz", 0.0), fb = pb.value("frequency_hz", 0.0);
+                        if (fa <= 0 || std::abs(fa / fb - 1) > 1e-6) continue;
+                        for (int i = 0; i < 3; ++i) {
+                            double x1, U1, x2, U2;
+                            if (!main_with_expanded(pa, i, x1, U1) || !main_with_expanded(pb, i, x2, U2)) continue;
+                            const double en = std::abs(x1 - x2) / std::sqrt(U1 * U1 + U2 * U2);
+                            const bool ok = en <= 1.0;
+                            compatible = compatible && ok;
+                            ++compared;
+                            const char axis = "xyz"[i];
+                            report.push_back({{"a", A.file}, {"b", B.file}, {"frequency_hz", fa},
+                                              {"axis", std::string(1, axis)}, {"a_value", x1},
+                                              {"a_expanded", U1}, {"b_value", x2}, {"b_expanded", U2},
+                                              {"en", en}, {"compatible", ok}});
+                            if (format == "table") {
+                                std::snprintf(buf, sizeof buf,
+                                              "  %7g Hz  S_%c%c  %.6g ± %.2g  vs  %.6g ± %.2g   E_n = %.3f  %s\n",
+                                              fa, axis, axis, x1, U1, x2, U2, en,
+                                              ok ? "compatible" : "NOT compatible");
+                                out << buf;
+                            }
+                        }
+                    }
+            }
+        if (compared == 0) throw error("compare: the results share no frequency with an uncertainty");
+        if (format == "json")
+            out << nlohmann::json{{"compatible", compatible}, {"comparisons", report}}.dump(2) << '\n';
+        else
+            out << (compatible ? "all compatible" : "some results are NOT compatible") << " (" << compared
+                << " comparisons)\n";
+        return static_cast<int>(compatible ? sequencer::exit_pass : sequencer::exit_fail);
+    });
+}
+
+}  // namespace triaxcal::cli

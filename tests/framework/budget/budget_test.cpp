@@ -1,0 +1,227 @@
+// Budgets through the implemented estimators: the angle rows must come out as the paper's
+// closed forms (Eqs. 13-17) where those hold, Table 1 must be reproduced from its inputs, and
+// the data-derived rows must equal their definitions.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <numbers>
+
+#include "budget/budget_file.hpp"
+#include "estimators.hpp"
+
+namespace triaxcal::budget {
+namespace {
+
+using test::axis_by_axis_estimator;
+using test::matrix_lsq_estimator;
+using test::tilted_clamp_estimator;
+constexpr double deg = std::numbers::pi / 180.0;
+
+method_budget clamp_budget(std::vector<mounting> ms, double alpha_tol, double theta_tol,
+                           angle_correlation alpha_between = angle_correlation::independent) {
+    method_budget b;
+    b.alpha = angle_tolerance{alpha_tol};
+    b.alpha->between_mountings = alpha_between;
+    b.theta = angle_tolerance{theta_tol};
+    b.theta->between_mountings = angle_correlation::common;
+    b.mountings = std::move(ms);
+    return b;
+}
+
+const budget_row& row(const point_uncertainty& u, const std::string& source) {
+    for (const auto& r : u.budget)
+        if (r.source == source) return r;
+    throw std::runtime_error("no row " + source);
+}
+
+point_uncertainty evaluate(const method_budget& b, const estimator_function& f) {
+    return evaluate_point(nominal_point(b), f, &b, calibration_point{}, {});
+}
+
+// Eqs. 13-14 (with the erratum of NOTES.md: S_xx = V_x / (a cosθ sinα)): the relative
+// sensitivity coefficient of S_xx to α is cot α, of S_yy it is −tan α (m_y = −cosθ cosα), and
+// S_zz does not depend on α. The estimator is differentiated numerically at 1e-5 rad; the
+// central difference is exact to ~1e-10 relative, so 1e-8 is a tolerance with margin.
+TEST(angle_rows, tilted_clamp_alpha_coefficients_are_eq13_at_any_alpha) {
+    for (double alpha : {45.0, 30.0, 60.0}) {
+        const auto u = evaluate(clamp_budget({clamp_mounting(35, alpha)}, 1.2, 0.3), tilted_clamp_estimator());
+        const budget_row& a = row(u, "angle α");
+        EXPECT_NEAR(a.axes[0]->sensitivity_coefficient, 1 / std::tan(alpha * deg), 1e-8) << alpha;
+        EXPECT_NEAR(a.axes[1]->sensitivity_coefficient, -std::tan(alpha * deg), 1e-8) << alpha;
+        EXPECT_NEAR(a.axes[2]->sensitivity_coefficient, 0.0, 1e-8) << alpha;
+        // u(α) = 1.2°/√3 rectangular; at 45° the row is the paper's 1.2 % (Eq. 14).
+        EXPECT_NEAR(a.axes[0]->relative_standard, std::abs(1 / std::tan(alpha * deg)) * 1.2 * deg / std::sqrt(3.0), 1e-10);
+    }
+}
+
+// Eqs. 15-17: −tan θ for x and y (cos θ in m_x, m_y), cot θ for z (sin θ in m_z).
+TEST(angle_rows, tilted_clamp_theta_coefficients_are_eqs15_to_17) {
+    for (double theta : {35.0, 20.0}) {
+        const auto u = evaluate(clamp_budget({clamp_mounting(theta, 45)}, 1.2, 0.3), tilted_clamp_estimator());
+        const budget_row& t = row(u, "angle θ");
+        // independent/common are the same for one position; the coefficient keeps its sign.
+        EXPECT_NEAR(t.axes[0]->sensitivity_coefficient, -std::tan(theta * deg), 1e-8);
+        EXPECT_NEAR(t.axes[1]->sensitivity_coefficient, -std::tan(theta * deg), 1e-8);
+        EXPECT_NEAR(t.axes[2]->sensitivity_coefficient, 1 / std::tan(theta * deg), 1e-8);
+    }
+}
+
+// Method 3 at the paper's four positions (α = 45°, 135°, 225°, 315°), AC only: the fit's
+// S_xx changes by ¼·Σ s_k·δ_k with s_k = sign(sin 2α_k) = +, −, +, −, so the coefficient is ½
+// for independent errors (√(4·¼²)), 1 for the bound (Σ|¼|), and a common rotation only rotates
+// the matrix: zero to first order.
+TEST(angle_rows, matrix_lsq_alpha_coefficient_depends_on_how_positions_share_the_error) {
+    std::vector<mounting> four;
+    for (double a : {45.0, 135.0, 225.0, 315.0}) four.push_back(clamp_mounting(35, a));
+    const struct {
+        angle_correlation how;
+        double expected;
+    } cases[] = {{angle_correlation::independent, 0.5}, {angle_correlation::bound, 1.0},
+                 {angle_correlation::common, 0.0}};
+    for (const auto& c : cases) {
+        const auto u = evaluate(clamp_budget(four, 1.0, 0.3, c.how), matrix_lsq_estimator());
+        const budget_row& a = row(u, "angle α");
+        EXPECT_NEAR(std::abs(a.axes[0]->sensitivity_coefficient), c.expected, 1e-8) << to_string(c.how);
+        EXPECT_NEAR(std::abs(a.axes[1]->sensitivity_coefficient), c.expected, 1e-8) << to_string(c.how);
+        EXPECT_NEAR(a.axes[2]->sensitivity_coefficient, 0.0, 1e-8) << to_string(c.how);
+    }
+}
+
+// A common θ error scales the motion's x, y components by cos and z by sin: the fit over
+// every position gives the same −tan θ / cot θ as one position (AC only).
+TEST(angle_rows, matrix_lsq_common_theta_matches_one_position) {
+    std::vector<mounting> four;
+    for (double a : {45.0, 135.0, 225.0, 315.0}) four.push_back(clamp_mounting(35, a));
+    const auto u = evaluate(clamp_budget(four, 1.0, 0.3), matrix_lsq_estimator());
+    const budget_row& t = row(u, "angle θ");
+    EXPECT_NEAR(t.axes[0]->sensitivity_coefficient, -std::tan(35 * deg), 1e-8);
+    EXPECT_NEAR(t.axes[2]->sensitivity_coefficient, 1 / std::tan(35 * deg), 1e-8);
+}
+
+double combined_percent(const point_uncertainty& u, int axis) {
+    return 100 * u.main[static_cast<std::size_t>(axis)]->relative_standard;
+}
+
+std::string two(double v) {
+    char b[16];
+    std::snprintf(b, sizeof b, "%.2g", v);
+    return b;
+}
+
+// Table 1 from the paper's inputs (examples/budgets/demilia2018-table1.yaml).
+TEST(table1, combined_uncertainties_round_to_the_papers) {
+    const budget_file f = load_budget(std::string(TRIAXCAL_SOURCE_DIR) + "/examples/budgets/demilia2018-table1.yaml");
+    const auto m1 = evaluate(f.for_method("axis-by-axis"), axis_by_axis_estimator());
+    const auto m2 = evaluate(f.for_method("tilted-clamp"), tilted_clamp_estimator());
+    const auto m3 = evaluate(f.for_method("matrix-lsq"), matrix_lsq_estimator());
+    for (int i = 0; i < 3; ++i) EXPECT_EQ(two(combined_percent(m1, i)), "0.31");
+    EXPECT_EQ(two(combined_percent(m2, 0)), "2.5");
+    EXPECT_EQ(two(combined_percent(m2, 1)), "2.5");
+    EXPECT_EQ(two(combined_percent(m2, 2)), "2.2");
+    EXPECT_EQ(two(combined_percent(m3, 0)), "1.5");
+    EXPECT_EQ(two(combined_percent(m3, 1)), "1.5");
+    EXPECT_EQ(two(combined_percent(m3, 2)), "1.1");
+    // Expanded with k = 2 (infinite dof at 95.45 %): about 0.6 %, 5 % and 3 %.
+    EXPECT_NEAR(m1.main[0]->coverage_factor, 2.0, 1e-3);
+    EXPECT_EQ(two(100 * m2.main[0]->expanded_relative), "5");
+    EXPECT_EQ(two(100 * m3.main[0]->expanded_relative), "3");
+}
+
+TEST(table1, angle_rows_come_from_the_models) {
+    const budget_file f = load_budget(std::string(TRIAXCAL_SOURCE_DIR) + "/examples/budgets/demilia2018-table1.yaml");
+    const auto m2 = evaluate(f.for_method("tilted-clamp"), tilted_clamp_estimator());
+    const auto m3 = evaluate(f.for_method("matrix-lsq"), matrix_lsq_estimator());
+    auto pct = [](const budget_row& r, int i) { return 100 * r.axes[static_cast<std::size_t>(i)]->relative_standard; };
+    EXPECT_EQ(two(pct(row(m2, "angle α"), 0)), "1.2");
+    EXPECT_EQ(two(pct(row(m2, "angle α"), 1)), "1.2");
+    EXPECT_LT(pct(row(m2, "angle α"), 2), 1e-8);
+    EXPECT_EQ(two(pct(row(m3, "angle α"), 0)), "1");
+    EXPECT_EQ(two(pct(row(m3, "angle α"), 1)), "1");
+    EXPECT_LT(pct(row(m3, "angle α"), 2), 1e-8);
+    for (const auto* m : {&m2, &m3}) {
+        const budget_row& t = row(*m, "angle θ");
+        EXPECT_EQ(two(pct(t, 0)), "0.21");
+        EXPECT_EQ(two(pct(t, 1)), "0.21");
+        // z: cot 35° · 0.30°/√3 = 0.4317 %, which rounds to 0.43. The paper prints 0.42
+        // because it rounds 0.30° to 0.0052 rad and cot 35° to 1.4 before multiplying
+        // (0.0052 · 1.4 / √3 = 0.4203 %): the model value is checked exactly, the paper's
+        // within the size of its own roundings.
+        EXPECT_NEAR(pct(t, 2), 100 / std::tan(35 * deg) * 0.30 * deg / std::sqrt(3.0), 1e-9);
+        EXPECT_NEAR(pct(t, 2), 0.42, 0.0052 * 0.05 / std::sqrt(3.0) * 100 + 0.0015);
+    }
+    EXPECT_EQ(two(pct(row(m2, "transverse sensitivities"), 0)), "2");
+    EXPECT_EQ(two(pct(row(m3, "offset effect"), 2)), "0.58");
+}
+
+// Type A from repeats: three repeats whose DUT amplitudes are scaled by 1 + ε_r give per-repeat
+// estimates S·(1 + ε_r) exactly (noise-free, one record per repeat), so the row is
+// s(ε)/√3 relative to the all-records estimate S·(1 + mean ε), with 2 degrees of freedom.
+TEST(data_rows, repeatability_is_type_a_over_the_repeats) {
+    method_budget b = clamp_budget({clamp_mounting(35, 45)}, 0, 0);
+    b.alpha.reset();
+    b.theta.reset();
+    point_data one = nominal_point(b);
+    point_data d = one;
+    d.amplitudes.clear();
+    d.mountings.clear();
+    d.repeats.clear();
+    const double eps[] = {0.001, -0.002, 0.0035};
+    for (int r = 0; r < 3; ++r) {
+        record_amplitudes a = one.amplitudes[0];
+        for (auto& v : a.dut) v *= 1 + eps[r];
+        d.amplitudes.push_back(a);
+        d.mountings.push_back(one.mountings[0]);
+        d.repeats.push_back(r);
+    }
+    const auto u = evaluate_point(d, tilted_clamp_estimator(), &b, calibration_point{}, {});
+    const budget_row& rep = row(u, "repeatability");
+    const double mean = (eps[0] + eps[1] + eps[2]) / 3;
+    double ss = 0;
+    for (double e : eps) ss += (e - mean) * (e - mean);
+    const double expected = std::sqrt(ss / 2) / std::sqrt(3.0) / (1 + mean);
+    EXPECT_EQ(rep.evaluation, "type-a");
+    EXPECT_DOUBLE_EQ(rep.dof, 2.0);
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(rep.axes[static_cast<std::size_t>(i)]->relative_standard, expected, 1e-12);
+    // Only Type A with ν = 2: Welch–Satterthwaite gives 2, and k = t_95.45(2) = 4.53 (GUM
+    // Table G.2, printed to three digits).
+    EXPECT_NEAR(u.main[0]->effective_dof, 2.0, 1e-9);
+    EXPECT_NEAR(u.main[0]->coverage_factor, 4.53, 5e-3);
+}
+
+// The fit rows split var(S_ii) from the matrix-lsq covariance into the part due to estimating
+// the offsets jointly (the Schur complement C_Sq·C_qq⁻¹·C_qS) and the rest: their squares add
+// up to var(S_ii) / S_ii², and the offset part equals what Eigen computes from the covariance.
+TEST(data_rows, offset_effect_is_the_schur_complement_of_the_fit_covariance) {
+    method_budget b;
+    for (double a : {45.0, 135.0, 225.0, 315.0, 80.0}) b.mountings.push_back(clamp_mounting(35, a));
+    b.dc_response = true;
+    point_data d = nominal_point(b);
+    for (auto& a : d.amplitudes) {   // noisy records: 1/σ² weights and a covariance
+        a.dut_residual_rms = {0.01, 0.012, 0.009};
+        a.reference_residual_rms = 0.0;
+    }
+    methods::matrix_lsq_estimate e;
+    methods::estimate_matrix_lsq(d.amplitudes, d.mountings, d.header, d.frequency_hz, {}, e);
+    ASSERT_TRUE(e.has_covariance && e.has_offset);
+    const calibration_point p = methods::to_calibration_point(e);
+    const auto u = evaluate_point(d, matrix_lsq_estimator(), nullptr, p, {});
+    const budget_row& noise = row(u, "fit noise");
+    const budget_row& offset = row(u, "offset effect");
+    Eigen::MatrixXd c = Eigen::Map<const Eigen::Matrix<double, 12, 12, Eigen::RowMajor>>(p.covariance.data());
+    for (int i = 0; i < 3; ++i) {
+        const int s = 4 * i;
+        const double var = c(s, s);
+        const Eigen::Vector3d csq = c.block(9, s, 3, 1);
+        const double v_off = csq.dot(c.block(9, 9, 3, 3).ldlt().solve(csq));
+        const double sii = e.sensitivity[i][i].real();
+        EXPECT_NEAR(std::pow(offset.axes[static_cast<std::size_t>(i)]->relative_standard * sii, 2), v_off, 1e-12 * var);
+        EXPECT_NEAR(std::pow(noise.axes[static_cast<std::size_t>(i)]->relative_standard * sii, 2) + v_off, var, 1e-12 * var);
+        EXPECT_GT(v_off, 0.0);
+        // The combined standard uncertainty is then the fit's own √var(S_ii).
+        EXPECT_NEAR(u.main[static_cast<std::size_t>(i)]->relative_standard, std::sqrt(var) / std::abs(sii), 1e-12);
+    }
+}
+
+}  // namespace
+}  // namespace triaxcal::budget
