@@ -3,6 +3,7 @@
 format: triaxcal-bench/1
 id: sim-lf-bench
 description: Simulated long-stroke horizontal shaker, laser vibrometer, 24-bit DAQ
+budget: ../budgets/sim-bench.yaml   # the Type B contributions of this bench (docs/uncertainty.md)
 roles:
   exciter:
     plugin: sim-exciter

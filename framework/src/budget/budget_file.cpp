@@ -145,9 +145,10 @@ void read_method(yc::checker& c, const yc::field& f, method_budget& b,
         for (const yc::field& e : c.elements(*list))
             if (auto r = read_relative(c, e, true, "")) b.contributions.push_back(*r);
     if (auto angles = m.get("angles")) {
-        yc::map_view a(c, *angles, {"alpha", "theta"});
+        yc::map_view a(c, *angles, {"alpha", "theta", "misalignment"});
         if (auto v = a.get("alpha")) b.alpha = read_angle(c, *v);
         if (auto v = a.get("theta")) b.theta = read_angle(c, *v);
+        if (auto v = a.get("misalignment")) b.misalignment = read_angle(c, *v);
     }
     if (auto t = m.get("transverse")) {
         transverse_contribution tc;

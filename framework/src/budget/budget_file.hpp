@@ -53,6 +53,9 @@ struct method_budget {
     std::vector<relative_contribution> contributions;  ///< in file order
     std::optional<angle_tolerance> alpha;
     std::optional<angle_tolerance> theta;
+    /// Small rotations of any mounting about each DUT axis (x, y, z), each within ±tolerance:
+    /// how the simulated positioner misplaces a DUT, and the misalignment of a 90° fixture.
+    std::optional<angle_tolerance> misalignment;
     std::optional<transverse_contribution> transverse;
     std::optional<relative_contribution> offset;        ///< used when data give no covariance
     std::vector<mounting> mountings;                   ///< for a budget evaluated without a run

@@ -45,16 +45,14 @@ void synthesize(const point_data& data, const point_estimate& e, std::span<const
     }
 }
 
-std::vector<int> clamp_positions(std::span<const mounting> mountings, int& count) {
+std::vector<int> mounting_positions(std::span<const mounting> mountings, int& count) {
     std::vector<int> position(mountings.size(), -1);
     std::vector<const mounting*> seen;
     for (std::size_t k = 0; k < mountings.size(); ++k) {
         const mounting& m = mountings[k];
-        if (m.fixture != fixture_kind::clamp) continue;
         int found = -1;
         for (std::size_t p = 0; p < seen.size() && found < 0; ++p)
-            if (seen[p]->theta_deg == m.theta_deg && seen[p]->alpha_deg == m.alpha_deg)
-                found = static_cast<int>(p);
+            if (seen[p]->motion == m.motion && seen[p]->up == m.up) found = static_cast<int>(p);
         if (found < 0) {
             found = static_cast<int>(seen.size());
             seen.push_back(&m);
@@ -121,17 +119,22 @@ point_uncertainty evaluate_point(const point_data& data, const estimator_functio
         rows.add_declared(*budget->offset);
 
     // Mounting angles, through the estimator at the actual mountings.
-    if (budget && (budget->alpha || budget->theta)) {
+    if (budget && (budget->alpha || budget->theta || budget->misalignment)) {
         int positions = 0;
-        const std::vector<int> position = clamp_positions(data.mountings, positions);
-        if (positions == 0)
-            out.notes.push_back("angles: no clamp mounting in this point; angle rows not applicable");
-        if (budget->alpha && positions > 0)
-            rows.add_angle("angle α", *budget->alpha, angle_jacobians(data, estimate, e0, position,
-                                                                     positions, angle_kind::alpha));
-        if (budget->theta && positions > 0)
-            rows.add_angle("angle θ", *budget->theta, angle_jacobians(data, estimate, e0, position,
-                                                                     positions, angle_kind::theta));
+        const std::vector<int> position = mounting_positions(data.mountings, positions);
+        bool clamp = false;
+        for (const mounting& m : data.mountings) clamp = clamp || m.fixture == fixture_kind::clamp;
+        if (!clamp && (budget->alpha || budget->theta))
+            out.notes.push_back("angles: no clamp mounting in this point; α and θ rows not applicable");
+        auto jacobians = [&](angle_kind k) {
+            return angle_jacobians(data, estimate, e0, position, positions, k);
+        };
+        if (budget->alpha && clamp) rows.add_angle("angle α", *budget->alpha, {jacobians(angle_kind::alpha)});
+        if (budget->theta && clamp) rows.add_angle("angle θ", *budget->theta, {jacobians(angle_kind::theta)});
+        if (budget->misalignment)
+            rows.add_angle("mounting misalignment", *budget->misalignment,
+                           {jacobians(angle_kind::about_x), jacobians(angle_kind::about_y),
+                            jacobians(angle_kind::about_z)});
     }
     if (budget && budget->transverse) {
         if (budget->transverse->declared) {

@@ -46,9 +46,9 @@ struct evaluation_options {
 void synthesize(const point_data& data, const point_estimate& e, std::span<const mounting> actual,
                 std::vector<record_amplitudes>& out);
 
-/// The clamp mountings of `data` grouped by position (equal nominal mountings are one
-/// position): position_of[k] for each record, −1 for a record not on the clamp.
-std::vector<int> clamp_positions(std::span<const mounting> mountings, int& count);
+/// The mountings of `data` grouped by position (equal nominal motion and up vectors are one
+/// physical mounting, whatever the repeat or frequency): the position of each record.
+std::vector<int> mounting_positions(std::span<const mounting> mountings, int& count);
 
 /// Evaluate the budget of one point. `budget` may be null (data-derived rows only); `point` is
 /// the method's own result for this frequency (its covariance gives the fit rows).

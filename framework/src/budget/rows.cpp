@@ -20,13 +20,6 @@ const char* const axis_name = "xyz";
 double dof_or_infinite(double dof) { return dof > 0 ? dof : u::infinite_dof; }
 double stored_dof(double dof) { return std::isfinite(dof) ? dof : 0.0; }
 
-mounting perturbed(const mounting& m, angle_kind kind, double delta_rad) {
-    const double d = delta_rad * rad_to_deg;
-    mounting p = kind == angle_kind::alpha ? clamp_mounting(m.theta_deg, m.alpha_deg + d)
-                                           : clamp_mounting(m.theta_deg + d, m.alpha_deg);
-    p.label = m.label;
-    return p;
-}
 
 parameter_gradient flatten(const point_estimate& e) {
     parameter_gradient g{};
@@ -58,6 +51,20 @@ double combine(const std::vector<double>& c, angle_correlation how) {
 
 }  // namespace
 
+mounting perturbed_mounting(const mounting& m, angle_kind kind, double delta_rad) {
+    if (kind == angle_kind::alpha || kind == angle_kind::theta) {
+        if (m.fixture != fixture_kind::clamp) return m;
+        const double d = delta_rad * rad_to_deg;
+        mounting p = kind == angle_kind::alpha ? clamp_mounting(m.theta_deg, m.alpha_deg + d)
+                                               : clamp_mounting(m.theta_deg + d, m.alpha_deg);
+        p.label = m.label;
+        return p;
+    }
+    vec3 angles{0, 0, 0};
+    angles[static_cast<std::size_t>(static_cast<int>(kind) - static_cast<int>(angle_kind::about_x))] = delta_rad;
+    return rotated(m, angles);
+}
+
 std::vector<parameter_gradient> angle_jacobians(const point_data& data,
                                                 const estimator_function& estimate,
                                                 const point_estimate& e0,
@@ -71,7 +78,7 @@ std::vector<parameter_gradient> angle_jacobians(const point_data& data,
         for (int side = 0; side < 2; ++side) {
             const double delta = side == 0 ? step_rad : -step_rad;
             for (std::size_t k = 0; k < actual.size(); ++k)
-                actual[k] = position[k] == p ? perturbed(data.mountings[k], kind, delta)
+                actual[k] = position[k] == p ? perturbed_mounting(data.mountings[k], kind, delta)
                                              : data.mountings[k];
             synthesize(data, e0, actual, synthetic);
             estimate(data, synthetic, data.mountings, side == 0 ? plus : minus);
@@ -249,17 +256,26 @@ bool row_builder::add_fit_rows(bool noise, bool offset) {
 }
 
 void row_builder::add_angle(const std::string& source, const angle_tolerance& t,
-                            const std::vector<parameter_gradient>& jacobians) {
+                            const std::vector<std::vector<parameter_gradient>>& jacobians) {
     const double u_angle = t.standard_rad();
-    char note[160];
-    std::snprintf(note, sizeof note, "tolerance ±%g° (%s), %s between %zu clamp position%s",
-                  t.tolerance_deg, u::to_string(t.shape), to_string(t.between_mountings),
-                  jacobians.size(), jacobians.size() == 1 ? "" : "s");
+    const std::size_t positions = jacobians.empty() ? 0 : jacobians.front().size();
+    char note[200];
+    std::snprintf(note, sizeof note, "tolerance ±%g° (%s)%s, %s between %zu position%s",
+                  t.tolerance_deg, u::to_string(t.shape),
+                  jacobians.size() > 1 ? " about each DUT axis" : "",
+                  to_string(t.between_mountings), positions, positions == 1 ? "" : "s");
     budget_row row{source, "model", u::to_string(t.shape), t.divisor, 0, note, {}};
+    // Per quantity, the coefficient over the positions; quantities add in quadrature.
     auto coefficient = [&](std::size_t index) {
-        std::vector<double> c;
-        for (const auto& g : jacobians) c.push_back(g[index]);
-        return combine(c, t.between_mountings);
+        double squares = 0, sum = 0;
+        for (const auto& quantity : jacobians) {
+            std::vector<double> c;
+            for (const auto& g : quantity) c.push_back(g[index]);
+            const double v = combine(c, t.between_mountings);
+            squares += v * v;
+            sum += v;
+        }
+        return jacobians.size() == 1 ? sum : std::sqrt(squares);
     };
     for (int i = 0; i < 3; ++i) {
         if (has_main(i)) {
@@ -282,11 +298,13 @@ void row_builder::add_angle(const std::string& source, const angle_tolerance& t,
         }
         return out;
     };
-    if (t.between_mountings == angle_correlation::independent) {
-        for (const auto& g : jacobians) add_covariance(gradient(g), u_angle * u_angle);
-    } else {
+    for (const auto& quantity : jacobians) {
+        if (t.between_mountings == angle_correlation::independent) {
+            for (const auto& g : quantity) add_covariance(gradient(g), u_angle * u_angle);
+            continue;
+        }
         parameter_gradient total{};
-        for (const auto& g : jacobians)
+        for (const auto& g : quantity)
             for (std::size_t k = 0; k < 12; ++k)
                 total[k] += t.between_mountings == angle_correlation::bound ? std::abs(g[k]) : g[k];
         add_covariance(gradient(total), u_angle * u_angle);

@@ -11,7 +11,12 @@
 
 namespace triaxcal::budget {
 
-enum class angle_kind { alpha, theta };
+/// A mounting-angle quantity: the clamp's α or θ (clamp mountings only), or a small rotation
+/// about a DUT axis (any mounting, as geometry's rotated()).
+enum class angle_kind { alpha, theta, about_x, about_y, about_z };
+
+/// `m` with the angle `kind` changed by `delta_rad` (a non-clamp mounting is unchanged by α, θ).
+mounting perturbed_mounting(const mounting& m, angle_kind kind, double delta_rad);
 
 /// ∂(S, q)/∂angle per clamp position, per radian: 9 entries of S (3i + j) then q (9 + i).
 using parameter_gradient = std::array<double, 12>;
@@ -37,8 +42,10 @@ public:
     /// part of it as its own row (when `offset` and the fit has offsets). Returns whether an
     /// offset row was added.
     bool add_fit_rows(bool noise, bool offset);
+    /// One row for one or more angle quantities sharing a tolerance (α; or the three rotations
+    /// of a misalignment, combined in quadrature): `jacobians[q][p]` for quantity q, position p.
     void add_angle(const std::string& source, const angle_tolerance& t,
-                   const std::vector<parameter_gradient>& jacobians);
+                   const std::vector<std::vector<parameter_gradient>>& jacobians);
     /// A row computed elsewhere (relative on the main sensitivities only).
     void add_row(const budget_row& r);
     /// Combine: u_c, Welch–Satterthwaite, k, U per axis; transverse entries; covariance.

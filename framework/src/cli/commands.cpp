@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/arguments.hpp"
+#include "budget/budget_file.hpp"
 #include "cli/summary.hpp"
 #include "procedure/loader.hpp"
 #include "recordset/recordset_io.hpp"
@@ -32,8 +33,9 @@ commands:
       run a calibration procedure on the bench; writes the record set and the reports to DIR
   validate FILE [--bench FILE] [--dut FILE]
       check a procedure (with its bench and DUT), a bench or a DUT file; nothing moves
-  analyze DIR --method ID [--out DIR2] [--param NAME=VALUE]... [--report ID]...
-      analyse a record set offline
+  analyze DIR [--method ID] [--out DIR2] [--param NAME=VALUE]... [--report ID]...
+          [--budget FILE] [--monte-carlo] [--seed N]
+      analyse a record set offline (budget: the bench's, unless given)
   budget FILE --method ID [--format table|json]
       print a bench's uncertainty budget for a method (docs/uncertainty.md)
   compare RESULTS RESULTS... [--format table|json]
@@ -154,9 +156,27 @@ int validate(const std::vector<std::string>& args, std::ostream& out, std::ostre
     });
 }
 
+sequencer::uncertainty_settings analysis_uncertainty(const registry::plugin_registry& plugins,
+                                                     const std::string& budget_file,
+                                                     const std::string& bench_file, bool monte_carlo,
+                                                     unsigned long long seed) {
+    sequencer::uncertainty_settings u;
+    u.monte_carlo = monte_carlo;
+    u.seed = seed;
+    if (!budget_file.empty()) {
+        u.budget = budget::load_budget(budget_file);
+    } else if (!bench_file.empty() && fs::exists(bench_file)) {
+        // The budget the run's bench names, when the bench file is still where the run found it.
+        u.budget = procedure::load_bench(bench_file, plugins).budget;
+    }
+    if (u.budget) u.options = {u.budget->coverage_probability, u.budget->coverage_factor};
+    return u;
+}
+
 int analyze(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     return guarded(err, [&] {
-        const arguments a = parse_arguments(args, {"method", "out", "param", "report"}, {});
+        const arguments a =
+            parse_arguments(args, {"method", "out", "param", "report", "budget", "seed"}, {"monte-carlo"});
         if (a.positional.size() != 1) throw error("analyze needs exactly one record set DIR");
         const fs::path dir = a.positional[0];
         std::string method = a.option("method");
@@ -171,7 +191,10 @@ int analyze(const std::vector<std::string>& args, std::ostream& out, std::ostrea
         }
         const parameter_map params = sequencer::method_parameters(plugins, method, given);
         const record_set rs = recordset::read(dir);
-        calibration_result result = sequencer::analyze(plugins, rs, method, params);
+        const sequencer::uncertainty_settings u = analysis_uncertainty(
+            plugins, a.option("budget"), recordset::read_metadata(dir).bench, a.flag("monte-carlo"),
+            std::stoull(a.option("seed", "1")));
+        calibration_result result = sequencer::analyze(plugins, rs, method, params, u);
         const fs::path out_dir = a.option("out").empty() ? dir : fs::path(a.option("out"));
         fs::create_directories(out_dir);
         const auto meta = recordset::read_metadata(dir);

@@ -1,5 +1,6 @@
 #include "cli/summary.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <ostream>
 #include <string>
@@ -13,6 +14,29 @@ std::string cell(const std::optional<double>& v, const char* fmt) {
     std::snprintf(buf, sizeof buf, fmt, *v);
     return buf;
 }
+/// "S_xx = 1.01200 ± 0.00061 (k = 2.00)" per main sensitivity, U expanded, with its
+/// relative value, and the Monte Carlo check when one was run.
+void print_main_uncertainty(const calibration_point& p, std::ostream& out) {
+    static const char* axis = "xyz";
+    const point_uncertainty& u = *p.uncertainty;
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (!u.main[i] || !p.sensitivity[i][i]) continue;
+        const double s = *p.sensitivity[i][i];
+        const double U = u.main[i]->expanded_relative * std::abs(s);
+        char buf[200];
+        std::snprintf(buf, sizeof buf, "              S_%c%c = %.6f ± %.2g (k = %.2f; %.2g %%)", axis[i],
+                      axis[i], s, U, u.main[i]->coverage_factor, 100 * u.main[i]->expanded_relative);
+        out << buf;
+        if (u.monte_carlo[i]) {
+            std::snprintf(buf, sizeof buf, "  Monte Carlo [%.6f, %.6f] %s (δ %.2g)", u.monte_carlo[i]->low,
+                          u.monte_carlo[i]->high, u.monte_carlo[i]->passed ? "validates" : "does NOT validate",
+                          u.monte_carlo[i]->delta);
+            out << buf;
+        }
+        out << '\n';
+    }
+}
+
 }  // namespace
 
 void print_summary(const calibration_result& r, std::ostream& out) {
@@ -44,6 +68,7 @@ void print_summary(const calibration_result& r, std::ostream& out) {
                       "              fit: %d records, residual rms %.3g, condition %.3g, dof %d\n",
                       p.records, p.residual_rms, p.condition_number, p.dof);
         out << diag;
+        if (p.uncertainty) print_main_uncertainty(p, out);
     }
     out << "verdict: " << to_string(r.outcome) << '\n';
     for (const auto& n : r.notes) out << "  " << n << '\n';

@@ -4,6 +4,10 @@
 #include <algorithm>
 
 #include "procedure/loader.hpp"
+
+#include <filesystem>
+
+#include "budget/budget_file.hpp"
 #include "procedure/plugin_lookup.hpp"
 #include "input/yaml_check.hpp"
 
@@ -117,8 +121,23 @@ void read_role(checker& c, const field& f, const std::string& role,
 void read_bench(checker& c, const YAML::Node& root, const registry::plugin_registry& plugins,
                 bench_description& b) {
     if (!yaml_check::check_format(c, root, bench_format)) return;
-    map_view m(c, field{YAML::Node(), root, ""}, {"format", "id", "description", "roles"});
+    map_view m(c, field{YAML::Node(), root, ""}, {"format", "id", "description", "roles", "budget"});
     if (!m.is_map()) return;
+    if (const auto f = m.get("budget"))
+        if (const auto name = c.string(*f)) {
+            // The bench's uncertainty budget, checked with the bench so that a bad budget stops
+            // a run before anything moves; its errors keep their own file and line.
+            const std::filesystem::path given(*name);
+            const std::string file =
+                (given.is_absolute() ? given : std::filesystem::path(c.file()).parent_path() / given)
+                    .lexically_normal()
+                    .string();
+            try {
+                b.budget = budget::load_budget(file);
+            } catch (const validation_error& e) {
+                for (const auto& d : e.diagnostics()) c.diagnostics().push_back(d);
+            }
+        }
     if (const auto id = m.require("id")) {
         b.id = c.string(*id).value_or("");
         if (id->value.IsScalar() && b.id.empty()) c.report(*id, "must not be empty");

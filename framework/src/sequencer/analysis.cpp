@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "sequencer/point_uncertainty.hpp"
 #include "triaxcal/error.hpp"
 
 namespace triaxcal::sequencer {
@@ -27,7 +28,8 @@ parameter_map method_parameters(const registry::plugin_registry& plugins, const 
 }
 
 calibration_result analyze(registry::plugin_registry& plugins, const record_set& records,
-                           const std::string& method, const parameter_map& params) {
+                           const std::string& method, const parameter_map& params,
+                           const uncertainty_settings& u) {
     if (records.records.empty()) throw analysis_error("the record set holds no records");
     auto estimator = plugins.make_method(method);
     calibration_result result;
@@ -39,6 +41,7 @@ calibration_result analyze(registry::plugin_registry& plugins, const record_set&
     } catch (...) {
         rethrow_as_framework_error("method " + method);
     }
+    add_uncertainties(*estimator, method, params, records, u, result);
     return result;
 }
 

@@ -3,9 +3,12 @@
 /// procedure's limits turned into a verdict. Used by `triaxcal run` (on the record set it has
 /// just written and reads back, so a run and a later `triaxcal analyze` agree exactly) and by
 /// `triaxcal analyze`.
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "budget/budget_file.hpp"
+#include "budget/point_budget.hpp"
 #include "procedure/model.hpp"
 #include "registry/registry.hpp"
 #include "triaxcal/record.hpp"
@@ -18,8 +21,19 @@ namespace triaxcal::sequencer {
 parameter_map method_parameters(const registry::plugin_registry& plugins, const std::string& method,
                                 const std::vector<std::pair<std::string, std::string>>& given);
 
+/// How the points' uncertainties are evaluated (docs/uncertainty.md).
+struct uncertainty_settings {
+    std::optional<budget::budget_file> budget;   ///< the bench's budget; none: data rows only
+    budget::evaluation_options options;          ///< from the budget file when there is one
+    bool monte_carlo = false;                    ///< validate each point's GUM result (JCGM 101 §8)
+    unsigned long long seed = 1;
+};
+
+/// The method's estimates, each point with its uncertainty: the budget's rows for the method
+/// (when `u` has a budget) and the rows the data give, through the method's own estimator.
 calibration_result analyze(registry::plugin_registry& plugins, const record_set& records,
-                           const std::string& method, const parameter_map& params);
+                           const std::string& method, const parameter_map& params,
+                           const uncertainty_settings& u = {});
 
 /// Main sensitivity within ±tol % of nominal, transverse |S_ij / S_jj| ≤ max % where determined.
 /// Sets result.outcome (pass/fail; not-set when no limit is given) and explains each failure

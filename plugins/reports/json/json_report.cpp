@@ -1,4 +1,4 @@
-// The json report: the calibration result as results.json (triaxcal-results/1). Every double is
+// The json report: the calibration result as results.json (triaxcal-results/2). Every double is
 // written in its shortest round-trip form, so reading the file back gives the same bits.
 #include <cmath>
 #include <filesystem>
@@ -30,6 +30,84 @@ json matrix(const triaxcal::optional_mat3& m) {
     return rows;
 }
 
+/// Degrees of freedom: a number, or "inf" (JSON has no infinity; stored ≤ 0 means infinite).
+json dof_json(double dof) { return dof > 0 ? json(dof) : json("inf"); }
+
+const char* const axis_names[] = {"x", "y", "z"};
+
+json square(const std::vector<double>& c, std::size_t n) {
+    json rows = json::array();
+    for (std::size_t r = 0; r < n; ++r) {
+        json row = json::array();
+        for (std::size_t k = 0; k < n; ++k) row.push_back(number_or_null(c[r * n + k]));
+        rows.push_back(std::move(row));
+    }
+    return rows;
+}
+
+/// The point's uncertainty, relative values as fractions (docs/results-format.md).
+json uncertainty_json(const triaxcal::point_uncertainty& u, std::size_t parameters) {
+    json j;
+    j["coverage_probability"] = number_or_null(u.coverage_probability);
+    j["main"] = json::object();
+    for (std::size_t i = 0; i < 3; ++i) {
+        if (!u.main[i]) {
+            j["main"][axis_names[i]] = nullptr;
+            continue;
+        }
+        const auto& m = *u.main[i];
+        j["main"][axis_names[i]] = {{"relative_standard", number_or_null(m.relative_standard)},
+                                    {"effective_dof", dof_json(m.effective_dof)},
+                                    {"coverage_factor", number_or_null(m.coverage_factor)},
+                                    {"expanded_relative", number_or_null(m.expanded_relative)}};
+    }
+    j["budget"] = json::array();
+    for (const auto& r : u.budget) {
+        json row = {{"source", r.source},           {"evaluation", r.evaluation},
+                    {"distribution", r.distribution}, {"divisor", r.divisor},
+                    {"dof", dof_json(r.dof)},       {"note", r.note}};
+        row["axes"] = json::object();
+        for (std::size_t i = 0; i < 3; ++i)
+            if (r.axes[i])
+                row["axes"][axis_names[i]] = {{"sensitivity_coefficient", number_or_null(r.axes[i]->sensitivity_coefficient)},
+                                              {"relative_standard", number_or_null(r.axes[i]->relative_standard)}};
+        j["budget"].push_back(std::move(row));
+    }
+    json t = json::array();
+    for (std::size_t i = 0; i < 3; ++i) {
+        json row = json::array();
+        for (std::size_t k = 0; k < 3; ++k) {
+            if (!u.transverse[i][k]) {
+                row.push_back(nullptr);
+                continue;
+            }
+            const auto& e = *u.transverse[i][k];
+            row.push_back({{"standard", number_or_null(e.standard)},
+                           {"effective_dof", dof_json(e.effective_dof)},
+                           {"coverage_factor", number_or_null(e.coverage_factor)},
+                           {"expanded", number_or_null(e.expanded)}});
+        }
+        t.push_back(std::move(row));
+    }
+    j["transverse"] = std::move(t);
+    j["covariance"] = u.covariance.size() == parameters * parameters && parameters > 0
+                          ? square(u.covariance, parameters) : json(nullptr);
+    if (u.monte_carlo_trials > 0) {
+        json mc = {{"trials", u.monte_carlo_trials}};
+        for (std::size_t i = 0; i < 3; ++i) {
+            if (!u.monte_carlo[i]) continue;
+            const auto& c = *u.monte_carlo[i];
+            mc[axis_names[i]] = {{"relative_standard", number_or_null(c.relative_standard)},
+                                 {"interval", {number_or_null(c.low), number_or_null(c.high)}},
+                                 {"delta", number_or_null(c.delta)}, {"d_low", number_or_null(c.d_low)},
+                                 {"d_high", number_or_null(c.d_high)}, {"passed", c.passed}};
+        }
+        j["monte_carlo"] = std::move(mc);
+    }
+    j["notes"] = u.notes;
+    return j;
+}
+
 json point_json(const triaxcal::calibration_point& p) {
     json j;
     j["frequency_hz"] = p.frequency_hz;
@@ -52,14 +130,9 @@ json point_json(const triaxcal::calibration_point& p) {
             throw triaxcal::error("json report: point at " + std::to_string(p.frequency_hz) +
                                   " Hz has " + std::to_string(p.covariance.size()) +
                                   " covariance entries for " + std::to_string(n) + " parameters");
-        json rows = json::array();
-        for (std::size_t r = 0; r < n; ++r) {
-            json row = json::array();
-            for (std::size_t c = 0; c < n; ++c) row.push_back(number_or_null(p.covariance[r * n + c]));
-            rows.push_back(std::move(row));
-        }
-        j["covariance"] = std::move(rows);
+        j["covariance"] = square(p.covariance, n);
     }
+    j["uncertainty"] = p.uncertainty ? uncertainty_json(*p.uncertainty, p.parameters.size()) : json(nullptr);
     return j;
 }
 

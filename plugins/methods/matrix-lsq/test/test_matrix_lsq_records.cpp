@@ -34,7 +34,7 @@ TEST(MatrixLsqPlugin, ManifestDeclaresWhatTheMethodNeeds) {
     const registry::manifest& m = plugin().manifest();
     EXPECT_EQ(m.kind, "method");
     EXPECT_EQ(m.version, "1.0.0");
-    EXPECT_EQ(m.abi_major, 1u);
+    EXPECT_EQ(m.abi_major, 2u);
     EXPECT_EQ(m.library, "triaxcal_matrix_lsq");
     EXPECT_EQ(m.mountings.min_count, 4);
     EXPECT_EQ(m.mountings.motion_rank, 3);

@@ -1,0 +1,20 @@
+#pragma once
+/// JCGM 101 validation of a point's GUM result: the distributions of the budget's inputs are
+/// propagated through the method's estimator on simulated records — amplitudes synthesised
+/// from the point's estimate at mountings perturbed by angle errors drawn within their
+/// tolerances, plus the records' own noise, then the declared relative effects — and the
+/// Monte Carlo interval is compared with the GUM interval (§8).
+#include "budget/point_budget.hpp"
+
+namespace triaxcal::budget {
+
+/// Fills u.monte_carlo_trials and u.monte_carlo (per main sensitivity) for the budget `b`
+/// (may be null) the GUM result `u` was evaluated with. Adaptive number of trials (§7.9, two
+/// significant digits), seeded, on every core. Adds a note instead when the GUM result used a
+/// fixed coverage factor (§8 compares intervals of one coverage probability).
+void check_by_monte_carlo(const point_data& data, const estimator_function& estimate,
+                          const method_budget* b, const calibration_point& point,
+                          const evaluation_options& options, unsigned long long seed,
+                          point_uncertainty& u);
+
+}  // namespace triaxcal::budget

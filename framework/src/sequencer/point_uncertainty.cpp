@@ -1,0 +1,53 @@
+#include "sequencer/point_uncertainty.hpp"
+
+#include <cmath>
+
+#include "budget/monte_carlo_check.hpp"
+#include "triaxcal/error.hpp"
+#include "triaxcal/method_support.hpp"
+
+namespace triaxcal::sequencer {
+
+void add_uncertainties(method& estimator, const std::string& method, const parameter_map& params,
+                       const record_set& records, const uncertainty_settings& u,
+                       calibration_result& result) {
+    const budget::method_budget* mb = nullptr;
+    if (u.budget) {
+        if (auto it = u.budget->methods.find(method); it != u.budget->methods.end())
+            mb = &it->second;
+        else
+            result.notes.push_back("note: budget " + u.budget->file + " has no rows for method " +
+                                   method + "; uncertainties from the data only");
+    } else {
+        result.notes.push_back("note: no bench budget given; uncertainties hold only what the data "
+                               "give (repeatability or fit noise)");
+    }
+    const amplitude_estimator est = estimator_parameter(params);
+    const auto f = budget::method_estimator(estimator, method, params);
+    for (const frequency_group& g : group_by_frequency(records)) {
+        calibration_point* point = nullptr;
+        for (auto& p : result.points)
+            if (std::abs(p.frequency_hz / g.frequency_hz - 1) < 1e-9) point = &p;
+        if (!point) continue;
+        budget::point_data d;
+        d.header = records.header;
+        d.frequency_hz = g.frequency_hz;
+        for (std::size_t k : g.records) {
+            const record& r = records.records[k];
+            d.amplitudes.push_back(estimate_amplitudes(r, records.header, est));
+            d.mountings.push_back(r.mount);
+            d.repeats.push_back(r.repeat);
+        }
+        try {
+            point->uncertainty = budget::evaluate_point(d, f, mb, *point, u.options);
+            if (u.monte_carlo)
+                budget::check_by_monte_carlo(d, f, mb, *point, u.options, u.seed, *point->uncertainty);
+        } catch (const analysis_error& e) {
+            result.notes.push_back("note: " + std::to_string(g.frequency_hz) +
+                                   " Hz: no uncertainty evaluated: " + e.what());
+            point->uncertainty.reset();
+        }
+    }
+}
+
+}  // namespace triaxcal::sequencer
