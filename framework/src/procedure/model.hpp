@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "budget/budget_file.hpp"
 #include "triaxcal/dut.hpp"
 #include "triaxcal/error.hpp"
 #include "triaxcal/geometry.hpp"
@@ -28,6 +29,7 @@ struct bench_description {
     exciter_limits limits;      ///< roles.exciter.limits
     double ramp_s = 1.0;        ///< roles.exciter.ramp_s: ramp-up/down time per point
     std::map<std::string, role_binding> roles;  ///< exciter, reference, daq, dut, positioner
+    std::optional<budget::budget_file> budget;  ///< `budget:`, the bench's uncertainty budget
 };
 
 enum class amplitude_quantity { acceleration, velocity, displacement };
