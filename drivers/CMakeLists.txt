@@ -2,9 +2,9 @@
 add_subdirectory(sim)
 
 # The protocol drivers: small shared libraries (their error types and the libmodbus and Asio
-# code live in one place per process), exported and installed like triaxcal_sim.
+# code live in one place per process), exported and installed like triaxcal_sim. Asio and
+# Boost.System are header-only in Boost 1.74: Boost::headers is all they need.
 pkg_check_modules(MODBUS REQUIRED IMPORTED_TARGET GLOBAL libmodbus)
-find_package(Boost 1.74 REQUIRED COMPONENTS system)
 
 # triaxcal_install_driver(target export_name header_dir): versioned, exported, headers installed.
 function(triaxcal_install_driver target export_name header_dir)
@@ -19,8 +19,6 @@ function(triaxcal_install_driver target export_name header_dir)
 endfunction()
 
 add_subdirectory(uri)
-foreach(protocol modbus scpi serial)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${protocol}/CMakeLists.txt)
-    add_subdirectory(${protocol})
-  endif()
-endforeach()
+add_subdirectory(modbus)
+add_subdirectory(scpi)
+add_subdirectory(serial)

@@ -12,5 +12,5 @@ add_library(triaxcal::serial ALIAS triaxcal_serial)
 target_include_directories(triaxcal_serial PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(triaxcal_serial PUBLIC triaxcal_sdk triaxcal_uri PRIVATE Boost::system Threads::Threads)
+target_link_libraries(triaxcal_serial PUBLIC triaxcal_sdk triaxcal_uri PRIVATE Boost::headers Threads::Threads)
 triaxcal_install_driver(triaxcal_serial serial include/triaxcal/serial)
