@@ -6,7 +6,7 @@ TOP="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 BUILD="${TRIAXCAL_BUILD_DIR:-$TOP/build}"
 packages=(g++ cmake ninja-build ccache pkg-config
           libboost-dev libeigen3-dev libyaml-cpp-dev nlohmann-json3-dev
-          libgtest-dev libgmock-dev libbenchmark-dev liblua5.4-dev
+          libgtest-dev libgmock-dev libbenchmark-dev liblua5.4-dev libmodbus-dev
           clang libclang-rt-14-dev)
 missing=()
 for p in "${packages[@]}"; do
