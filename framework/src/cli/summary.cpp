@@ -1,5 +1,7 @@
 #include "cli/summary.hpp"
 
+#include "budget/budget_report.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <ostream>
@@ -24,8 +26,9 @@ void print_main_uncertainty(const calibration_point& p, std::ostream& out) {
         const double s = *p.sensitivity[i][i];
         const double U = u.main[i]->expanded_relative * std::abs(s);
         char buf[200];
-        std::snprintf(buf, sizeof buf, "              S_%c%c = %.6f ± %.2g (k = %.2f; %.2g %%)", axis[i],
-                      axis[i], s, U, u.main[i]->coverage_factor, 100 * u.main[i]->expanded_relative);
+        std::snprintf(buf, sizeof buf, "              S_%c%c = %.6f ± %.2g (k = %.2f; %s %%)", axis[i],
+                      axis[i], s, U, u.main[i]->coverage_factor,
+                      budget::two_digits(100 * u.main[i]->expanded_relative).c_str());
         out << buf;
         if (u.monte_carlo[i]) {
             std::snprintf(buf, sizeof buf, "  Monte Carlo [%.6f, %.6f] %s (δ %.2g)", u.monte_carlo[i]->low,

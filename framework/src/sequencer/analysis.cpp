@@ -27,6 +27,16 @@ parameter_map method_parameters(const registry::plugin_registry& plugins, const 
     return out;
 }
 
+uncertainty_settings bench_uncertainty(const procedure::bench_description& bench, bool monte_carlo,
+                                       unsigned long long seed) {
+    uncertainty_settings u;
+    u.budget = bench.budget;
+    if (u.budget) u.options = {u.budget->coverage_probability, u.budget->coverage_factor};
+    u.monte_carlo = monte_carlo;
+    u.seed = seed;
+    return u;
+}
+
 calibration_result analyze(registry::plugin_registry& plugins, const record_set& records,
                            const std::string& method, const parameter_map& params,
                            const uncertainty_settings& u) {

@@ -29,6 +29,10 @@ struct uncertainty_settings {
     unsigned long long seed = 1;
 };
 
+/// The uncertainty settings of a run on `bench`: its budget (if it names one) and options.
+uncertainty_settings bench_uncertainty(const procedure::bench_description& bench, bool monte_carlo,
+                                       unsigned long long seed);
+
 /// The method's estimates, each point with its uncertainty: the budget's rows for the method
 /// (when `u` has a budget) and the rows the data give, through the method's own estimator.
 calibration_result analyze(registry::plugin_registry& plugins, const record_set& records,
