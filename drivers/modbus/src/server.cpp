@@ -135,7 +135,13 @@ struct tcp_server::impl {
             f = filter;
             o = observer;
         }
-        const server_action a = f ? f(req) : server_action{};
+        server_action a;
+        try {
+            if (f) a = f(req);
+        } catch (...) {  // a broken filter must not take the server thread down
+            a = server_action{};
+            a.exception_code = MODBUS_EXCEPTION_SLAVE_OR_SERVER_FAILURE;
+        }
         if (a.drop_connection) return false;
         if (a.delay.count() > 0) {
             std::unique_lock lock(stop_mutex);
@@ -149,7 +155,10 @@ struct tcp_server::impl {
         if (modbus_reply(ctx, query.data(), n, mapping) == -1) return false;
         if (o) {
             register_access access(mapping);
-            o(req, access);
+            try {
+                o(req, access);
+            } catch (...) {  // the answer is sent; the observer's failure is its own
+            }
         }
         return true;
     }

@@ -43,7 +43,12 @@ private:
         while (!line.empty() && (line.back() == '\n' || line.back() == '\r')) line.pop_back();
         if (line.empty()) return read_next();
         ++lines_;
-        server_response response = handler_(line);
+        server_response response;
+        try {
+            response = handler_(line);
+        } catch (...) {  // a broken handler must not take the server thread down
+            response.drop_connection = true;
+        }
         if (response.drop_connection) {
             boost::system::error_code ignored;
             socket_.close(ignored);

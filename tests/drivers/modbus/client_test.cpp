@@ -285,4 +285,18 @@ TEST(ModbusServer, ObserverReactsToWritesLikeAnEmulator) {
     EXPECT_THROW(server.holding_register(200), std::out_of_range);
 }
 
+TEST(ModbusServer, ThrowingFilterAnswersDeviceFailure) {
+    tcp_server server(map_size);
+    server.set_filter([](const server_request&) -> server_action { throw std::runtime_error("emulator bug"); });
+    client c(server.uri());
+    try {
+        c.read_holding_registers(0, 1);
+        FAIL() << "no exception reply";
+    } catch (const exception_error& e) {
+        EXPECT_EQ(e.exception_code(), 4);  // and the server thread is still serving:
+    }
+    server.set_filter({});
+    EXPECT_EQ(c.read_holding_registers(0, 1).at(0), 0);
+}
+
 }  // namespace

@@ -37,7 +37,8 @@ struct server_action {
     bool no_reply = false;               ///< read the request and never answer it
 };
 
-/// Decides, on the server thread, what to do with each request.
+/// Decides, on the server thread, what to do with each request. Should not throw: an exception
+/// escaping it is answered with exception 0x04 (server device failure).
 using request_filter = std::function<server_action(const server_request&)>;
 
 /// The map as a request_observer sees it: the server holds the lock, so no further locking.
@@ -59,7 +60,8 @@ private:
 };
 
 /// Called on the server thread after a normal answer, holding the map lock (e.g. an emulator
-/// reacting to a write of its enable register).
+/// reacting to a write of its enable register). Should not throw: an exception escaping it is
+/// dropped, the answer having been sent.
 using request_observer = std::function<void(const server_request&, register_access&)>;
 
 class TRIAXCAL_API tcp_server {

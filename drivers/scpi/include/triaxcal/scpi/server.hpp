@@ -22,7 +22,8 @@ struct server_response {
     bool drop_connection = false;        ///< close the connection instead of answering
 };
 
-/// Called on the server thread with each line (terminator stripped).
+/// Called on the server thread with each line (terminator stripped). Should not throw: an
+/// exception escaping it drops that connection.
 using line_handler = std::function<server_response(const std::string& line)>;
 
 class TRIAXCAL_API server {
