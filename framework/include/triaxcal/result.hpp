@@ -26,7 +26,7 @@ struct budget_entry {
 /// A row of the budget (the paper's Table 1): a source, how it was evaluated, per DUT axis.
 struct budget_row {
     std::string source;
-    std::string evaluation;         ///< "type-b" (declared), "type-a" (repeats), "fit", "model"
+    std::string evaluation;         ///< "type-b" (declared), "type-a" (repeats, record noise), "model"
     std::string distribution;       ///< "normal", "rectangular", …
     double divisor = 1;
     double dof = 0;                 ///< degrees of freedom of u (≤ 0: infinite)

@@ -39,7 +39,7 @@ mounting perturb(const mounting& m, const std::array<double, 5>& d) {
 
 void check_by_monte_carlo(const point_data& data, const estimator_function& estimate,
                           const method_budget* b, const calibration_point& point,
-                          const evaluation_options& options, unsigned long long seed,
+                          const evaluation_options& options, const monte_carlo_settings& settings,
                           point_uncertainty& u) {
     if (options.coverage_factor) {
         u.notes.push_back("monte carlo: not run, the GUM result uses a fixed coverage factor");
@@ -53,8 +53,8 @@ void check_by_monte_carlo(const point_data& data, const estimator_function& esti
     bool record_noise = false;
     std::array<std::vector<std::size_t>, 3> relative_inputs;
     for (const budget_row& r : u.budget) {
-        if (r.evaluation == "fit") {
-            record_noise = true;
+        if (r.source == "record noise" || r.source == "offset effect") {
+            record_noise = true;   // drawn per record below, through the estimator
             continue;
         }
         if (r.evaluation == "model" && r.source.rfind("angle", 0) == 0) continue;
@@ -167,7 +167,9 @@ void check_by_monte_carlo(const point_data& data, const estimator_function& esti
         });
     uq::monte_carlo_options mc;
     mc.coverage_probability = options.coverage_probability;
-    mc.seed = seed;
+    mc.seed = settings.seed;
+    mc.trials = settings.trials;
+    mc.threads = settings.threads;
     mc.max_trials = 2'000'000;
     const uq::monte_carlo_result r = uq::monte_carlo(model, inputs, {}, mc);
     u.monte_carlo_trials = r.trials;

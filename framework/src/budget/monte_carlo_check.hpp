@@ -8,13 +8,20 @@
 
 namespace triaxcal::budget {
 
+/// How the check runs: seeded; adaptive (§7.9, two significant digits) unless `trials` is set.
+struct monte_carlo_settings {
+    unsigned long long seed = 1;
+    std::size_t trials = 0;     ///< fixed number of trials (0: adaptive)
+    unsigned threads = 0;       ///< 0: every core
+};
+
 /// Fills u.monte_carlo_trials and u.monte_carlo (per main sensitivity) for the budget `b`
 /// (may be null) the GUM result `u` was evaluated with. Adaptive number of trials (§7.9, two
 /// significant digits), seeded, on every core. Adds a note instead when the GUM result used a
 /// fixed coverage factor (§8 compares intervals of one coverage probability).
 void check_by_monte_carlo(const point_data& data, const estimator_function& estimate,
                           const method_budget* b, const calibration_point& point,
-                          const evaluation_options& options, unsigned long long seed,
+                          const evaluation_options& options, const monte_carlo_settings& settings,
                           point_uncertainty& u);
 
 }  // namespace triaxcal::budget

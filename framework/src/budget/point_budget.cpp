@@ -112,7 +112,7 @@ point_uncertainty evaluate_point(const point_data& data, const estimator_functio
             declared_repeatability = declared_repeatability || is_repeatability;
             rows.add_declared(c);
         }
-    const bool fit_offset = rows.add_fit_rows(!type_a && !declared_repeatability, !type_a);
+    const bool fit_offset = rows.add_noise_rows(data, estimate, !type_a && !declared_repeatability, !type_a);
     if (budget && budget->offset && !fit_offset && e0.has_offset == false && !point.parameters.empty())
         out.notes.push_back("offset effect: the method fits no offsets for this DUT; row omitted");
     else if (budget && budget->offset && !fit_offset)

@@ -1,7 +1,10 @@
 #include "budget/rows.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
+
+#include "triaxcal/method_support.hpp"
 #include <set>
 
 #include "triaxcal/error.hpp"
@@ -47,6 +50,25 @@ double combine(const std::vector<double>& c, angle_correlation how) {
         case angle_correlation::independent: return std::copysign(std::sqrt(squares), sum);
     }
     return std::copysign(std::sqrt(squares), sum);
+}
+
+/// b·A⁻¹·b for a symmetric positive definite 3×3 A (Cramer's rule); 0 when A is singular.
+double schur_part(const double a[3][3], const double b[3]) {
+    auto det3 = [](const double m[3][3]) {
+        return m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+               m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+               m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+    };
+    const double det = det3(a);
+    if (!(det > 0)) return 0;
+    double sum = 0;
+    for (int c = 0; c < 3; ++c) {
+        double m[3][3];
+        for (int r = 0; r < 3; ++r)
+            for (int k = 0; k < 3; ++k) m[r][k] = k == c ? b[r] : a[r][k];
+        sum += b[c] * det3(m) / det;
+    }
+    return std::max(0.0, sum);
 }
 
 }  // namespace
@@ -194,64 +216,110 @@ void row_builder::add_declared(const relative_contribution& c) {
     }
 }
 
-bool row_builder::add_fit_rows(bool noise, bool offset) {
-    const std::size_t n = point_.parameters.size();
-    if (n == 0 || point_.covariance.size() != n * n) {
-        if (noise) notes_.push_back("fit noise: the method reports no covariance for this point");
-        return false;
+std::vector<double> noise_covariance(const point_data& data, const estimator_function& estimate,
+                                     double& dof) {
+    // Each record's phasors and mean levels carry the white noise their own fit residual shows;
+    // the estimator is differentiated with respect to each (central differences) and the
+    // variances propagated: C = Σ g·gᵀ·σ² over every noisy component of every record.
+    std::vector<double> c(144, 0.0);
+    dof = u::infinite_dof;
+    std::vector<record_amplitudes> a = data.amplitudes;
+    point_estimate plus, minus;
+    const double omega = data.header.reference == reference_quantity::velocity
+                             ? 2 * std::numbers::pi * data.frequency_hz : 1.0;
+    auto propagate = [&](auto&& apply, double sigma, double scale) {
+        if (!(sigma > 0)) return;
+        const double h = 1e-6 * scale;
+        apply(h);
+        estimate(data, a, data.mountings, plus);
+        apply(-2 * h);
+        estimate(data, a, data.mountings, minus);
+        apply(h);
+        const parameter_gradient gp = flatten(plus), gm = flatten(minus);
+        parameter_gradient g{};
+        for (std::size_t n = 0; n < 12; ++n) g[n] = (gp[n] - gm[n]) / (2 * h);
+        for (std::size_t r = 0; r < 12; ++r)
+            for (std::size_t k = 0; k < 12; ++k) c[r * 12 + k] += g[r] * g[k] * sigma * sigma;
+    };
+    for (std::size_t k = 0; k < a.size(); ++k) {
+        record_amplitudes& r = a[k];
+        const double scale = std::max(std::abs(r.reference_accel), 1e-12);
+        const double sr = omega * phasor_sigma(r.reference_residual_rms, r.reference_samples);
+        propagate([&](double d) { r.reference_accel += complex(d, 0); }, sr, scale);
+        propagate([&](double d) { r.reference_accel += complex(0, d); }, sr, scale);
+        if (r.reference_samples > 3 && sr > 0) dof = std::min(dof, double(r.reference_samples - 3));
+        for (std::size_t i = 0; i < 3; ++i) {
+            const double sv = phasor_sigma(r.dut_residual_rms[i], r.dut_samples);
+            const double vs = std::max({std::abs(r.dut[i]), std::abs(r.dut_dc[i]), 1e-12});
+            propagate([&](double d) { r.dut[i] += complex(d, 0); }, sv, vs);
+            propagate([&](double d) { r.dut[i] += complex(0, d); }, sv, vs);
+            if (data.header.dc_response)
+                propagate([&](double d) { r.dut_dc[i] += d; }, mean_sigma(r.dut_residual_rms[i], r.dut_samples), vs);
+            if (r.dut_samples > 3 && sv > 0) dof = std::min(dof, double(r.dut_samples - 3));
+        }
     }
-    const double dof = point_.dof > 0 ? point_.dof : u::infinite_dof;
-    auto cov = [&](int a, int b) { return point_.covariance[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)]; };
+    return c;
+}
+
+bool row_builder::add_noise_rows(const point_data& data, const estimator_function& estimate,
+                                 bool noise, bool offset) {
+    double dof = 0;
+    const std::vector<double> c = noise_covariance(data, estimate, dof);
+    const std::size_t n = point_.parameters.size();
+    // The offset–sensitivity part: the share of var(S_ii) the fit owes to estimating q jointly,
+    // C_Sq·C_qq⁻¹·C_qS / C_SS from the method's own covariance (a ratio, so the method's
+    // scaling of its covariance does not matter), applied to the propagated noise variance.
     const int qx = parameter("q_x"), qy = parameter("q_y"), qz = parameter("q_z");
-    const bool with_offset = offset && qx >= 0 && qy >= 0 && qz >= 0;
-    budget_row noise_row{"fit noise", "fit", "normal", 1, stored_dof(dof),
-                         "from the fit covariance, offsets held at their estimates", {}};
-    budget_row offset_row{"offset effect", "fit", "normal", 1, stored_dof(dof),
+    const bool with_offset = offset && e0_.has_offset && qx >= 0 && qy >= 0 && qz >= 0 &&
+                             point_.covariance.size() == n * n;
+    auto cov = [&](int a, int b) {
+        return point_.covariance[static_cast<std::size_t>(a) * n + static_cast<std::size_t>(b)];
+    };
+    budget_row noise_row{"record noise", "type-a", "normal", 1, stored_dof(dof),
+                         "the records' own noise (fit residuals) through the estimator", {}};
+    budget_row offset_row{"offset effect", "type-a", "normal", 1, stored_dof(dof),
                           "offset–sensitivity correlation of the fit: C_Sq·C_qq⁻¹·C_qS", {}};
+    bool any = false;
     for (int i = 0; i < 3; ++i) {
+        if (!has_main(i)) continue;
+        const double var = c[static_cast<std::size_t>(4 * i * 12 + 4 * i)];
+        double share = 0;
         const int s = parameter(std::string("S_") + axis_name[i] + axis_name[i]);
-        if (s < 0 || !has_main(i)) continue;
-        double v_off = 0;
-        if (with_offset) {
-            // Schur complement: the part of var(S_ii) due to estimating q jointly.
+        if (with_offset && s >= 0 && cov(s, s) > 0) {
             const int q[3] = {qx, qy, qz};
             double a[3][3], b[3];
             for (int r = 0; r < 3; ++r) {
                 b[r] = cov(q[r], s);
-                for (int c = 0; c < 3; ++c) a[r][c] = cov(q[r], q[c]);
+                for (int k = 0; k < 3; ++k) a[r][k] = cov(q[r], q[k]);
             }
-            const double det = a[0][0] * (a[1][1] * a[2][2] - a[1][2] * a[2][1]) -
-                               a[0][1] * (a[1][0] * a[2][2] - a[1][2] * a[2][0]) +
-                               a[0][2] * (a[1][0] * a[2][1] - a[1][1] * a[2][0]);
-            if (det > 0) {
-                double x[3];
-                for (int c = 0; c < 3; ++c) {
-                    double m[3][3];
-                    for (int r = 0; r < 3; ++r)
-                        for (int k = 0; k < 3; ++k) m[r][k] = k == c ? b[r] : a[r][k];
-                    x[c] = (m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
-                            m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
-                            m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])) / det;
-                }
-                v_off = std::max(0.0, b[0] * x[0] + b[1] * x[1] + b[2] * x[2]);
-            }
+            share = std::clamp(schur_part(a, b) / cov(s, s), 0.0, 1.0);
         }
-        const double var = cov(s, s);
         const double rel = 1.0 / std::abs(main(i));
-        if (with_offset) offset_row.axes[static_cast<std::size_t>(i)] = budget_entry{1, std::sqrt(v_off) * rel};
-        if (noise) noise_row.axes[static_cast<std::size_t>(i)] =
-            budget_entry{1, std::sqrt(std::max(0.0, var - (with_offset ? v_off : 0.0))) * rel};
+        any = any || var > 0;
+        if (with_offset) offset_row.axes[static_cast<std::size_t>(i)] = budget_entry{1, std::sqrt(var * share) * rel};
+        if (noise) noise_row.axes[static_cast<std::size_t>(i)] = budget_entry{1, std::sqrt(var * (1 - share)) * rel};
+    }
+    if (!any) {
+        if (noise) notes_.push_back("record noise: the records show no noise (noise-free data)");
+        return false;
     }
     if (noise) {
         rows_.push_back(noise_row);
         for (int i = 0; i < 3; ++i)
-            for (int j = 0; j < 3; ++j) {
-                const int s = parameter(std::string("S_") + axis_name[i] + axis_name[j]);
-                if (s >= 0) add_transverse(i, j, std::sqrt(cov(s, s)), dof);
+            for (int j = 0; j < 3; ++j)
+                add_transverse(i, j, std::sqrt(c[static_cast<std::size_t>((3 * i + j) * 13)]), dof);
+        // The propagated noise covariance of the method's parameters.
+        for (std::size_t a = 0; a < n; ++a)
+            for (std::size_t b = 0; b < n; ++b) {
+                auto index = [&](std::size_t p) {
+                    const std::string& name = point_.parameters[p];
+                    return static_cast<std::size_t>(name[0] == 'q' ? 9 + (name[2] - 'x')
+                                                                   : 3 * (name[2] - 'x') + (name[3] - 'x'));
+                };
+                covariance_[a * n + b] += c[index(a) * 12 + index(b)];
             }
     }
     if (with_offset) rows_.push_back(offset_row);
-    for (std::size_t k = 0; k < covariance_.size(); ++k) covariance_[k] += point_.covariance[k];
     return with_offset;
 }
 

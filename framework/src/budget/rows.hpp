@@ -29,6 +29,11 @@ std::vector<parameter_gradient> angle_jacobians(const point_data& data,
                                                 const std::vector<int>& position, int positions,
                                                 angle_kind kind);
 
+/// Covariance (12×12 over S then q) of the estimate due to each record's own noise, and the
+/// degrees of freedom of the noise figures (samples − 3 of the fits).
+std::vector<double> noise_covariance(const point_data& data, const estimator_function& estimate,
+                                     double& dof);
+
 class row_builder {
 public:
     row_builder(const point_estimate& e0, const calibration_point& point);
@@ -38,10 +43,11 @@ public:
     /// A declared relative contribution (c = 1 on the main sensitivity of each axis; a gain-like
     /// effect on the transverse entries and offsets of that output axis).
     void add_declared(const relative_contribution& c);
-    /// From the fit covariance: the fit noise row (when `noise`), and the offset–sensitivity
-    /// part of it as its own row (when `offset` and the fit has offsets). Returns whether an
-    /// offset row was added.
-    bool add_fit_rows(bool noise, bool offset);
+    /// The records' own noise propagated through the estimator: the noise row (when `noise`)
+    /// and its offset–sensitivity part as its own row (when `offset` and the fit has offsets).
+    /// Returns whether an offset row was added.
+    bool add_noise_rows(const point_data& data, const estimator_function& estimate, bool noise,
+                        bool offset);
     /// One row for one or more angle quantities sharing a tolerance (α; or the three rotations
     /// of a misalignment, combined in quadrature): `jacobians[q][p]` for quantity q, position p.
     void add_angle(const std::string& source, const angle_tolerance& t,

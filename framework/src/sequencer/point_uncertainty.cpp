@@ -41,7 +41,7 @@ void add_uncertainties(method& estimator, const std::string& method, const param
         try {
             point->uncertainty = budget::evaluate_point(d, f, mb, *point, u.options);
             if (u.monte_carlo)
-                budget::check_by_monte_carlo(d, f, mb, *point, u.options, u.seed, *point->uncertainty);
+                budget::check_by_monte_carlo(d, f, mb, *point, u.options, {u.seed}, *point->uncertainty);
         } catch (const analysis_error& e) {
             result.notes.push_back("note: " + std::to_string(g.frequency_hz) +
                                    " Hz: no uncertainty evaluated: " + e.what());

@@ -189,37 +189,63 @@ TEST(data_rows, repeatability_is_type_a_over_the_repeats) {
     EXPECT_NEAR(u.main[0]->coverage_factor, 4.53, 5e-3);
 }
 
-// The fit rows split var(S_ii) from the matrix-lsq covariance into the part due to estimating
-// the offsets jointly (the Schur complement C_Sq·C_qq⁻¹·C_qS) and the rest: their squares add
-// up to var(S_ii) / S_ii², and the offset part equals what Eigen computes from the covariance.
-TEST(data_rows, offset_effect_is_the_schur_complement_of_the_fit_covariance) {
+// Record noise through the estimator, against a closed form: one tilted-clamp record with DUT
+// residual σ on N samples gives phasor σ·√(2/N) per component, and S_ii = Re(V_i·ā/|a|)/(|a|·m_i),
+// so u(S_ii) = σ·√(2/N) / (|a|·|m_i|). The estimator is linear in V: exact to rounding.
+TEST(data_rows, record_noise_is_propagated_through_the_estimator) {
+    method_budget b;
+    b.mountings.push_back(clamp_mounting(35, 45));
+    point_data d = nominal_point(b);
+    d.amplitudes[0].dut_residual_rms = {0.01, 0.02, 0.03};
+    d.amplitudes[0].dut_samples = 5000;
+    d.amplitudes[0].reference_accel = {0.6, 0.8};   // |a| = 1, any phase
+    for (auto& v : d.amplitudes[0].dut) v *= complex(0.6, 0.8);
+    const auto u = evaluate_point(d, tilted_clamp_estimator(), nullptr, calibration_point{}, {});
+    const budget_row& noise = row(u, "record noise");
+    const mounting m = clamp_mounting(35, 45);
+    for (int i = 0; i < 3; ++i) {
+        const double sigma = d.amplitudes[0].dut_residual_rms[static_cast<std::size_t>(i)] * std::sqrt(2.0 / 5000);
+        EXPECT_NEAR(noise.axes[static_cast<std::size_t>(i)]->relative_standard,
+                    sigma / std::abs(m.motion[static_cast<std::size_t>(i)]), 1e-9 * sigma);
+    }
+    EXPECT_DOUBLE_EQ(noise.dof, 4997.0);   // the residual rms of N samples, 3 fitted parameters
+}
+
+// The offset row splits the propagated noise variance of S_ii by the share the fit owes to
+// estimating q jointly, C_Sq·C_qq⁻¹·C_qS / C_SS of the method's covariance (Eigen computes it
+// independently here); the two rows add up to the whole noise variance.
+TEST(data_rows, offset_effect_is_the_schur_share_of_the_fit_covariance) {
     method_budget b;
     for (double a : {45.0, 135.0, 225.0, 315.0, 80.0}) b.mountings.push_back(clamp_mounting(35, a));
     b.dc_response = true;
     point_data d = nominal_point(b);
-    for (auto& a : d.amplitudes) {   // noisy records: 1/σ² weights and a covariance
+    int k = 0;
+    for (auto& a : d.amplitudes) {   // noisy records: 1/σ² weights and χ² > 0
         a.dut_residual_rms = {0.01, 0.012, 0.009};
-        a.reference_residual_rms = 0.0;
+        for (std::size_t i = 0; i < 3; ++i) {
+            a.dut[i] += complex(1e-4 * ((k * 7 + static_cast<int>(i) * 3) % 5 - 2), 0);
+            a.dut_dc[i] += 1e-4 * ((k * 5 + static_cast<int>(i)) % 3 - 1);
+        }
+        ++k;
     }
     methods::matrix_lsq_estimate e;
     methods::estimate_matrix_lsq(d.amplitudes, d.mountings, d.header, d.frequency_hz, {}, e);
     ASSERT_TRUE(e.has_covariance && e.has_offset);
     const calibration_point p = methods::to_calibration_point(e);
     const auto u = evaluate_point(d, matrix_lsq_estimator(), nullptr, p, {});
-    const budget_row& noise = row(u, "fit noise");
+    const budget_row& noise = row(u, "record noise");
     const budget_row& offset = row(u, "offset effect");
     Eigen::MatrixXd c = Eigen::Map<const Eigen::Matrix<double, 12, 12, Eigen::RowMajor>>(p.covariance.data());
-    for (int i = 0; i < 3; ++i) {
-        const int s = 4 * i;
-        const double var = c(s, s);
+    for (std::size_t i = 0; i < 3; ++i) {
+        const int s = 4 * static_cast<int>(i);
         const Eigen::Vector3d csq = c.block(9, s, 3, 1);
-        const double v_off = csq.dot(c.block(9, 9, 3, 3).ldlt().solve(csq));
-        const double sii = e.sensitivity[i][i].real();
-        EXPECT_NEAR(std::pow(offset.axes[static_cast<std::size_t>(i)]->relative_standard * sii, 2), v_off, 1e-12 * var);
-        EXPECT_NEAR(std::pow(noise.axes[static_cast<std::size_t>(i)]->relative_standard * sii, 2) + v_off, var, 1e-12 * var);
-        EXPECT_GT(v_off, 0.0);
-        // The combined standard uncertainty is then the fit's own √var(S_ii).
-        EXPECT_NEAR(u.main[static_cast<std::size_t>(i)]->relative_standard, std::sqrt(var) / std::abs(sii), 1e-12);
+        const double share = csq.dot(c.block(9, 9, 3, 3).ldlt().solve(csq)) / c(s, s);
+        const double o2 = std::pow(offset.axes[i]->relative_standard, 2);
+        const double n2 = std::pow(noise.axes[i]->relative_standard, 2);
+        EXPECT_NEAR(o2 / (o2 + n2), share, 1e-9);
+        EXPECT_GT(share, 0.0);
+        // Nothing else in the budget: u_c is the whole propagated noise.
+        EXPECT_NEAR(u.main[i]->relative_standard, std::sqrt(o2 + n2), 1e-15);
     }
 }
 

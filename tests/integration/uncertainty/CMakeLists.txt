@@ -1,0 +1,19 @@
+# Uncertainty through whole runs: results/2, compare, Monte Carlo, and the coverage study.
+set(it_helpers ${CMAKE_CURRENT_SOURCE_DIR}/../procedures/run_helpers.cpp)
+triaxcal_add_test(uncertainty_runs_test SOURCES ${it_helpers} uncertainty_runs_test.cpp
+                  LIBRARIES triaxcal_host nlohmann_json::nlohmann_json)
+target_include_directories(uncertainty_runs_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../procedures)
+add_dependencies(uncertainty_runs_test triaxcal_runtime)
+
+# The coverage study: seeded calibrations per method on the simulated bench, counting how often
+# the truth lies within the expanded interval. CI runs it at TRIAXCAL_COVERAGE_RUNS (default
+# 100 per method, tolerance from binomial statistics); benchmarks/coverage_study.sh runs 500
+# per method with the 93-98 % acceptance window.
+add_executable(coverage_study ${it_helpers} coverage_study.cpp)
+target_include_directories(coverage_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../procedures)
+target_link_libraries(coverage_study PRIVATE triaxcal_host nlohmann_json::nlohmann_json)
+target_compile_definitions(coverage_study PRIVATE TRIAXCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_dependencies(coverage_study triaxcal_runtime)
+add_test(NAME coverage_study COMMAND coverage_study --runs 100)
+set_tests_properties(coverage_study PROPERTIES TIMEOUT 900
+  ENVIRONMENT "TRIAXCAL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,172 @@
+// Uncertainty through whole runs on the simulated bench: every point of results.json carries
+// it (format triaxcal-results/2), with the rows each method's data give; analyze reproduces it;
+// compare applies E_n; --monte-carlo validates the GUM intervals.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "run_helpers.hpp"
+
+namespace triaxcal::it {
+namespace {
+
+const char* const axes[] = {"x", "y", "z"};
+
+nlohmann::json run_procedure(const std::string& procedure, const std::filesystem::path& dir,
+                             std::vector<std::string> extra = {}) {
+    std::vector<std::string> args{"run", source(procedure), "--out", dir.string(), "--yes", "--quiet"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto r = triaxcal_cli(args);
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    return read_json(dir / "results.json");
+}
+
+const nlohmann::json* row(const nlohmann::json& point, const std::string& source) {
+    for (const auto& r : point["uncertainty"]["budget"])
+        if (r["source"] == source) return &r;
+    return nullptr;
+}
+
+// Method 2 with three repeats: Type A repeatability (2 dof), the bench's declared rows, the
+// misalignment propagated through the estimator; no transverse entries (not determined).
+TEST(uncertainty_runs, tilted_clamp_points_carry_type_a_and_declared_rows) {
+    const auto j = run_procedure("procedures/method2-clamp.yaml", temp_dir("unc-m2"));
+    EXPECT_EQ(j["format"], "triaxcal-results/2");
+    const auto truth = load_dut_file("examples/duts/mems-sim.yaml");
+    for (const auto& p : j["points"]) {
+        const auto& u = p["uncertainty"];
+        ASSERT_FALSE(u.is_null()) << p.dump();
+        const auto* rep = row(p, "repeatability");
+        ASSERT_NE(rep, nullptr);
+        EXPECT_EQ((*rep)["evaluation"], "type-a");
+        EXPECT_EQ((*rep)["dof"], 2.0);
+        ASSERT_NE(row(p, "transverse sensitivities"), nullptr);
+        // Declared 2.0 % normal (sim-bench.yaml): relative_standard is a fraction.
+        EXPECT_DOUBLE_EQ((*row(p, "transverse sensitivities"))["axes"]["x"]["relative_standard"], 0.02);
+        ASSERT_NE(row(p, "mounting misalignment"), nullptr);
+        EXPECT_EQ(row(p, "record noise"), nullptr);   // the repeats' scatter already holds it
+        for (int i = 0; i < 3; ++i) {
+            const auto& m = u["main"][axes[i]];
+            // u_c is dominated by the declared 2 % transverse row: between 2.0 % and 2.1 %.
+            EXPECT_GT(m["relative_standard"].get<double>(), 0.02);
+            EXPECT_LT(m["relative_standard"].get<double>(), 0.021);
+            // The simulated truth (bias of the undetermined transverse terms up to 2.2 %) lies
+            // within the expanded interval.
+            const double f = p["frequency_hz"];
+            const double s = p["sensitivity"][i][i];
+            EXPECT_LE(std::abs(s - std::abs(expected_transfer(truth, i, i, f))),
+                      m["expanded_relative"].get<double>() * std::abs(s));
+            for (int k = 0; k < 3; ++k) EXPECT_TRUE(u["transverse"][i][k].is_null());
+        }
+    }
+}
+
+// Method 3, one acquisition per position: the records' noise through the estimator, split into
+// the offset effect (large for z: every position sees the same gravity on z, so q_z and S_zz
+// are separated only by the motion) and the rest; all twelve parameters get a covariance.
+TEST(uncertainty_runs, matrix_lsq_points_carry_noise_offset_and_covariance) {
+    const auto dir = temp_dir("unc-m3");
+    const auto j = run_procedure("procedures/method3-matrix.yaml", dir);
+    for (const auto& p : j["points"]) {
+        const auto& u = p["uncertainty"];
+        const auto* noise = row(p, "record noise");
+        const auto* offset = row(p, "offset effect");
+        ASSERT_NE(noise, nullptr);
+        ASSERT_NE(offset, nullptr);
+        EXPECT_GT((*offset)["axes"]["z"]["relative_standard"].get<double>(),
+                  (*offset)["axes"]["x"]["relative_standard"].get<double>());
+        const auto& c = u["covariance"];
+        ASSERT_EQ(c.size(), 12u);
+        for (std::size_t a = 0; a < 12; ++a) {
+            EXPECT_GT(c[a][a].get<double>(), 0.0);
+            for (std::size_t b = 0; b < 12; ++b)
+                EXPECT_NEAR(c[a][b].get<double>(), c[b][a].get<double>(), 1e-15 + 1e-12 * std::abs(c[a][b].get<double>()));
+        }
+        for (int i = 0; i < 3; ++i)
+            for (int k = 0; k < 3; ++k) {
+                if (i == k) continue;
+                ASSERT_FALSE(u["transverse"][i][k].is_null());
+                EXPECT_GT(u["transverse"][i][k]["standard"].get<double>(), 0.0);
+            }
+    }
+    // analyze reproduces the run's uncertainty (same record set, same bench budget).
+    const auto out = temp_dir("unc-m3-analyze");
+    const auto r = triaxcal_cli({"analyze", dir.string(), "--out", out.string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto again = read_json(out / "results.json");
+    for (std::size_t k = 0; k < j["points"].size(); ++k)
+        EXPECT_EQ(again["points"][k]["uncertainty"]["main"], j["points"][k]["uncertainty"]["main"]);
+}
+
+// E_n between two methods on the same DUT: compatible; a result shifted by 10 % is not.
+TEST(uncertainty_runs, compare_applies_normalised_errors) {
+    const auto d1 = temp_dir("unc-cmp-m1"), d3 = temp_dir("unc-cmp-m3");
+    auto j1 = run_procedure("procedures/method1-axis.yaml", d1);
+    run_procedure("procedures/method3-matrix.yaml", d3);
+    const auto ok = triaxcal_cli({"compare", (d1 / "results.json").string(), (d3 / "results.json").string()});
+    EXPECT_EQ(ok.code, 0) << ok.out << ok.err;
+    EXPECT_NE(ok.out.find("all compatible"), std::string::npos) << ok.out;
+    for (auto& p : j1["points"]) p["sensitivity"][0][0] = p["sensitivity"][0][0].get<double>() * 1.1;
+    const auto shifted = d1 / "shifted.json";
+    std::ofstream(shifted) << j1.dump();
+    const auto bad = triaxcal_cli({"compare", shifted.string(), (d3 / "results.json").string(), "--format", "json"});
+    EXPECT_EQ(bad.code, 1) << bad.out << bad.err;
+    const auto report = nlohmann::json::parse(bad.out);
+    EXPECT_FALSE(report["compatible"].get<bool>());
+    int incompatible = 0;
+    for (const auto& c : report["comparisons"]) {
+        const double expect = std::abs(c["a_value"].get<double>() - c["b_value"].get<double>()) /
+                              std::hypot(c["a_expanded"].get<double>(), c["b_expanded"].get<double>());
+        EXPECT_NEAR(c["en"].get<double>(), expect, 1e-12);
+        if (!c["compatible"].get<bool>()) {
+            ++incompatible;
+            EXPECT_EQ(c["axis"], "x");
+        }
+    }
+    EXPECT_GT(incompatible, 0);
+}
+
+// JCGM 101 §8: for Method 2 the output is dominated by normal contributions (the declared 2 %),
+// so the GUM interval validates against Monte Carlo through the estimator.
+TEST(uncertainty_runs, monte_carlo_validates_the_gum_result) {
+    const auto j = run_procedure("procedures/method2-clamp.yaml", temp_dir("unc-mc"), {"--monte-carlo"});
+    for (const auto& p : j["points"]) {
+        const auto& mc = p["uncertainty"]["monte_carlo"];
+        ASSERT_FALSE(mc.is_null());
+        EXPECT_GE(mc["trials"].get<double>(), 1e4);
+        for (const char* a : axes) {
+            EXPECT_TRUE(mc[a]["passed"].get<bool>()) << mc.dump();
+            EXPECT_LE(mc[a]["d_low"].get<double>(), mc[a]["delta"].get<double>());
+            // The Monte Carlo u agrees with the GUM u_c to the two digits the check uses.
+            EXPECT_NEAR(mc[a]["relative_standard"].get<double>(),
+                        p["uncertainty"]["main"][a]["relative_standard"].get<double>(), 0.002);
+        }
+    }
+}
+
+// A bench whose budget file is broken is refused before anything moves, at the budget's line.
+TEST(uncertainty_runs, a_bad_budget_stops_the_run_before_the_bench_moves) {
+    const auto dir = temp_dir("unc-bad-budget");
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir / "budget.yaml") << "format: triaxcal-budget/1\nmethods:\n  matrix-lsq:\n"
+                                          "    angles: {alpha: {tolerance_deg: wide}}\n";
+    std::string bench;
+    {
+        std::ifstream in(source("examples/benches/sim.yaml"));
+        bench.assign(std::istreambuf_iterator<char>(in), {});
+    }
+    const auto at = bench.find("budget: ../budgets/sim-bench.yaml");
+    ASSERT_NE(at, std::string::npos);
+    bench.replace(at, std::string("budget: ../budgets/sim-bench.yaml").size(), "budget: budget.yaml");
+    std::ofstream(dir / "bench.yaml") << bench;
+    const auto out = dir / "run";
+    const auto r = triaxcal_cli({"run", source("procedures/method3-matrix.yaml"), "--bench",
+                                 (dir / "bench.yaml").string(), "--out", out.string(), "--yes"});
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find((dir / "budget.yaml").string() + ":4:"), std::string::npos) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out / "recordset.yaml"));
+}
+
+}  // namespace
+}  // namespace triaxcal::it
