@@ -9,25 +9,20 @@
 
 namespace triaxcal::budget {
 
-budget_row prior_transverse_row(const std::string& results_file, double frequency_hz,
-                                const mounting& nominal, const point_estimate& e0) {
-    std::ifstream in(results_file);
-    if (!in) throw analysis_error("transverse: cannot read prior results " + results_file);
-    nlohmann::json j;
-    try {
-        in >> j;
-    } catch (const nlohmann::json::exception& e) {
-        throw analysis_error("transverse: " + results_file + " is not JSON: " + e.what());
-    }
+namespace {
+
+budget_row row_from(const nlohmann::json& j, const std::string& results_file, double frequency_hz,
+                    const mounting& nominal, const point_estimate& e0) {
     const nlohmann::json* point = nullptr;
-    for (const auto& p : j.value("points", nlohmann::json::array()))
-        if (p.contains("frequency_hz") &&
-            std::abs(p["frequency_hz"].get<double>() / frequency_hz - 1.0) < 1e-6)
-            point = &p;
+    if (j.contains("points"))
+        for (const auto& p : j.at("points"))
+            if (p.contains("frequency_hz") &&
+                std::abs(p.at("frequency_hz").get<double>() / frequency_hz - 1.0) < 1e-6)
+                point = &p;
     if (!point)
         throw analysis_error("transverse: prior results " + results_file + " have no point at " +
                              std::to_string(frequency_hz) + " Hz");
-    const auto& s = (*point)["sensitivity"];
+    const auto& s = point->at("sensitivity");
     budget_row row{"transverse sensitivities", "model", "normal", 1, 0,
                    "Eq. 19 bias from the prior matrix calibration " + results_file, {}};
     for (int i = 0; i < 3; ++i) {
@@ -46,6 +41,25 @@ budget_row prior_transverse_row(const std::string& results_file, double frequenc
         row.axes[static_cast<std::size_t>(i)] = budget_entry{1, rel};
     }
     return row;
+}
+
+}  // namespace
+
+budget_row prior_transverse_row(const std::string& results_file, double frequency_hz,
+                                const mounting& nominal, const point_estimate& e0) {
+    std::ifstream in(results_file);
+    if (!in) throw analysis_error("transverse: cannot read prior results " + results_file);
+    nlohmann::json j;
+    try {
+        in >> j;
+    } catch (const nlohmann::json::exception& e) {
+        throw analysis_error("transverse: " + results_file + " is not JSON: " + e.what());
+    }
+    try {
+        return row_from(j, results_file, frequency_hz, nominal, e0);
+    } catch (const nlohmann::json::exception& e) {
+        throw analysis_error("transverse: prior results " + results_file + " are not a results file: " + e.what());
+    }
 }
 
 }  // namespace triaxcal::budget

@@ -5,7 +5,11 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <numbers>
+
+#include "triaxcal/error.hpp"
 
 #include "budget/budget_file.hpp"
 #include "estimators.hpp"
@@ -247,6 +251,38 @@ TEST(data_rows, offset_effect_is_the_schur_share_of_the_fit_covariance) {
         // Nothing else in the budget: u_c is the whole propagated noise.
         EXPECT_NEAR(u.main[i]->relative_standard, std::sqrt(o2 + n2), 1e-15);
     }
+}
+
+// The transverse row of Method 2 from a prior matrix calibration: the Eq. 19 bias of the
+// undetermined S_ij at the actual clamp mounting, |Σ_{j≠i} S_ij·m_j| / |S_ii·m_i| per axis.
+TEST(data_rows, transverse_row_from_a_prior_matrix_calibration) {
+    const auto file = std::filesystem::temp_directory_path() / "triaxcal-budget-prior.json";
+    const double s[3][3] = {{1.012, 0.011, -0.006}, {-0.008, 0.987, 0.014}, {0.005, -0.012, 1.021}};
+    {
+        std::ofstream out(file);
+        out << R"({"format": "triaxcal-results/2", "points": [{"frequency_hz": 1.0, "sensitivity": [)";
+        for (int i = 0; i < 3; ++i)
+            out << (i ? "," : "") << "[" << s[i][0] << "," << s[i][1] << "," << s[i][2] << "]";
+        out << "]}]}";
+    }
+    method_budget b;
+    b.mountings.push_back(clamp_mounting(35, 45));
+    b.transverse = transverse_contribution{std::nullopt, file.string()};
+    const auto u = evaluate(b, tilted_clamp_estimator());
+    const budget_row& t = row(u, "transverse sensitivities");
+    const vec3 m = clamp_mounting(35, 45).motion;
+    for (int i = 0; i < 3; ++i) {
+        double bias = 0;
+        for (int j = 0; j < 3; ++j)
+            if (j != i) bias += s[i][j] * m[static_cast<std::size_t>(j)];
+        EXPECT_NEAR(t.axes[static_cast<std::size_t>(i)]->relative_standard,
+                    std::abs(bias / (s[i][i] * m[static_cast<std::size_t>(i)])), 1e-12);
+    }
+    // At 35°/45° the y axis is biased by about 2.2 %: more than the paper's declared 2 %.
+    EXPECT_NEAR(t.axes[1]->relative_standard, 0.0222, 5e-4);
+    // A point the prior calibration does not have is refused, naming the file.
+    const auto other = nominal_point(b, 3.0);
+    EXPECT_THROW(evaluate_point(other, tilted_clamp_estimator(), &b, calibration_point{}, {}), analysis_error);
 }
 
 }  // namespace

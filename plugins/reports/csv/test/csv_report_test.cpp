@@ -58,19 +58,41 @@ TEST(csv_report, diagonal_only_point_has_empty_cells_and_offsets_get_their_own_r
     p.offset = vec3{0.12, -0.08, 0.25};
     r.points = {p};
     EXPECT_EQ(write_csv(r),
-              "frequency_hz,output_axis,acceleration_axis,sensitivity,phase_deg\n"
-              "2,x,x,1.012,\n"
-              "2,x,y,,\n"
-              "2,x,z,,\n"
-              "2,y,x,,\n"
-              "2,y,y,-0.987,0.25\n"
-              "2,y,z,,\n"
-              "2,z,x,,\n"
-              "2,z,y,,\n"
-              "2,z,z,1.021,\n"
-              "2,x,offset,0.12,\n"
-              "2,y,offset,-0.08,\n"
-              "2,z,offset,0.25,\n");
+              "frequency_hz,output_axis,acceleration_axis,sensitivity,phase_deg,expanded_uncertainty,coverage_factor\n"
+              "2,x,x,1.012,,,\n"
+              "2,x,y,,,,\n"
+              "2,x,z,,,,\n"
+              "2,y,x,,,,\n"
+              "2,y,y,-0.987,0.25,,\n"
+              "2,y,z,,,,\n"
+              "2,z,x,,,,\n"
+              "2,z,y,,,,\n"
+              "2,z,z,1.021,,,\n"
+              "2,x,offset,0.12,,,\n"
+              "2,y,offset,-0.08,,,\n"
+              "2,z,offset,0.25,,,\n");
+}
+
+// U in the sensitivity unit: expanded_relative·|S_ii| for a main sensitivity (0.02·0.987 for
+// S_yy), the absolute expanded uncertainty for a transverse one.
+TEST(csv_report, expanded_uncertainties_in_the_sensitivity_unit) {
+    calibration_result r;
+    calibration_point p;
+    p.frequency_hz = 2;
+    p.sensitivity[1][1] = -0.987;
+    p.sensitivity[1][0] = 0.01;
+    point_uncertainty u;
+    u.main[1] = axis_uncertainty{0.01, 0, 2, 0.02};
+    u.transverse[1][0] = entry_uncertainty{0.0005, 0, 2.5, 0.00125};
+    p.uncertainty = u;
+    r.points = {p};
+    const auto rows = rows_of(write_csv(r));
+    EXPECT_EQ(rows[4][0] + rows[4][1] + rows[4][2], "2yx");
+    EXPECT_EQ(rows[4][5], "0.00125");
+    EXPECT_EQ(rows[4][6], "2.5");
+    EXPECT_EQ(rows[5][5], "0.01974");
+    EXPECT_EQ(rows[5][6], "2");
+    EXPECT_EQ(rows[1][5], "");
 }
 
 TEST(csv_report, every_number_reads_back_exactly) {
@@ -91,7 +113,7 @@ TEST(csv_report, every_number_reads_back_exactly) {
         for (int i = 0; i < 3; ++i)
             for (int j = 0; j < 3; ++j) {
                 const auto& row = rows[1 + n * 9 + 3 * i + j];
-                ASSERT_EQ(row.size(), 5u);
+                ASSERT_EQ(row.size(), 7u);
                 const calibration_point& p = r.points[n];
                 EXPECT_EQ(std::stod(row[0]), p.frequency_hz);
                 EXPECT_EQ(row[1], std::string(1, "xyz"[i]));
