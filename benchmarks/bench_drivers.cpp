@@ -38,7 +38,8 @@ std::vector<std::uint8_t> csv_stream() {
     return {text.begin(), text.end()};
 }
 
-void ingest(benchmark::State& state, const std::vector<std::uint8_t>& stream, serial::stream_format format) {
+void ingest(benchmark::State& state, const std::vector<std::uint8_t>& stream,
+            serial::stream_format format) {
     serial::options o;
     o.format = format;
     std::vector<serial::stream_sample> samples;
@@ -47,8 +48,10 @@ void ingest(benchmark::State& state, const std::vector<std::uint8_t>& stream, se
         auto decoder = serial::make_decoder(o);
         samples.clear();
         for (std::size_t i = 0; i < stream.size(); i += chunk_bytes)
-            decoder->feed(std::span(stream).subspan(i, std::min(chunk_bytes, stream.size() - i)), samples);
-        if (samples.size() != static_cast<std::size_t>(stream_frames)) state.SkipWithError("samples lost");
+            decoder->feed(std::span(stream).subspan(i, std::min(chunk_bytes, stream.size() - i)),
+                          samples);
+        if (samples.size() != static_cast<std::size_t>(stream_frames))
+            state.SkipWithError("samples lost");
         benchmark::DoNotOptimize(samples.data());
     }
     state.SetItemsProcessed(state.iterations() * stream_frames);
@@ -77,7 +80,11 @@ void BM_modbus_read_round_trip(benchmark::State& state) {
     state.SetItemsProcessed(state.iterations());
 }
 // Real time: the server answers on its own thread, so the client's CPU time is not the cost.
-BENCHMARK(BM_modbus_read_round_trip)->Arg(2)->Arg(125)->UseRealTime()->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_modbus_read_round_trip)
+    ->Arg(2)
+    ->Arg(125)
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
 
 void BM_modbus_write_float_round_trip(benchmark::State& state) {
     modbus::tcp_server server({0, 0, 16, 0});

@@ -287,7 +287,8 @@ TEST(ModbusServer, ObserverReactsToWritesLikeAnEmulator) {
 
 TEST(ModbusServer, ThrowingFilterAnswersDeviceFailure) {
     tcp_server server(map_size);
-    server.set_filter([](const server_request&) -> server_action { throw std::runtime_error("emulator bug"); });
+    server.set_filter(
+        [](const server_request&) -> server_action { throw std::runtime_error("emulator bug"); });
     client c(server.uri());
     try {
         c.read_holding_registers(0, 1);
