@@ -75,6 +75,11 @@ struct client::impl {
 
     explicit impl(options o) : opts(std::move(o)) {
         const request r{opts.unit, function::connect, 0, 0};
+        if (opts.response_timeout.count() < 1 || opts.retries < 0 || opts.backoff.count() < 0 ||
+            opts.backoff_max < opts.backoff)
+            throw modbus_error(opts.uri, r,
+                               "options: the timeout must be at least 1 ms, retries and back-off "
+                               "not negative, backoff_max not below backoff");
         modbus_t* c = nullptr;
         if (const auto* tcp = std::get_if<tcp_endpoint>(&opts.endpoint)) {
             c = modbus_new_tcp_pi(tcp->host.c_str(), std::to_string(tcp->port).c_str());

@@ -272,6 +272,15 @@ TEST(ModbusClient, RequestsTheProtocolCannotCarryAreRefusedLocally) {
     EXPECT_EQ(server.requests(), 0u);
 }
 
+TEST(ModbusClient, OptionsBuiltInCodeAreChecked) {
+    options o = parse_options("modbus+tcp://127.0.0.1:1502");
+    o.response_timeout = std::chrono::milliseconds(0);  // would let libmodbus keep its default
+    EXPECT_THROW(client{o}, modbus_error);
+    o = parse_options("modbus+tcp://127.0.0.1:1502");
+    o.retries = -1;
+    EXPECT_THROW(client{o}, modbus_error);
+}
+
 TEST(ModbusServer, ObserverReactsToWritesLikeAnEmulator) {
     tcp_server server(map_size);
     // Writing the "enable" coil 0 sets the "status" input register 0, as an exciter would.
