@@ -168,5 +168,38 @@ TEST(uncertainty_runs, a_bad_budget_stops_the_run_before_the_bench_moves) {
     EXPECT_FALSE(std::filesystem::exists(out / "recordset.yaml"));
 }
 
+// `triaxcal budget … --format json` has the documented keys and Table 1's combined values; an
+// unknown method names the ones the file has.
+TEST(uncertainty_runs, budget_command_prints_table1_as_json) {
+    const auto r = triaxcal_cli({"budget", source("examples/budgets/demilia2018-table1.yaml"), "--method",
+                                 "matrix-lsq", "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["method"], "matrix-lsq");
+    char buf[16];
+    const char* expected[] = {"1.5", "1.5", "1.1"};
+    for (int i = 0; i < 3; ++i) {
+        std::snprintf(buf, sizeof buf, "%.2g", j["combined_relative_percent"][axes[i]].get<double>());
+        EXPECT_STREQ(buf, expected[i]);
+        EXPECT_EQ(j["effective_dof"][axes[i]], "inf");
+    }
+    EXPECT_NEAR(j["coverage_factor"].get<double>(), 2.0, 1e-3);
+    bool alpha = false;
+    for (const auto& c : j["contributions"]) {
+        for (const char* key : {"source", "distribution", "divisor", "axes"}) EXPECT_TRUE(c.contains(key)) << key;
+        if (c["source"] == "angle α") {
+            alpha = true;
+            EXPECT_NEAR(std::abs(c["axes"]["x"]["sensitivity_coefficient"].get<double>()), 1.0, 1e-8);
+            EXPECT_NEAR(c["axes"]["x"]["relative_standard_percent"].get<double>(), 100 * 1.0 * M_PI / 180 / std::sqrt(3.0), 1e-8);
+        }
+    }
+    EXPECT_TRUE(alpha);
+    const auto table = triaxcal_cli({"budget", source("examples/budgets/demilia2018-table1.yaml"), "--method", "tilted-clamp"});
+    EXPECT_NE(table.out.find("combined u_c (%):    x 2.5"), std::string::npos) << table.out;
+    const auto bad = triaxcal_cli({"budget", source("examples/budgets/demilia2018-table1.yaml"), "--method", "single-axis"});
+    EXPECT_EQ(bad.code, 4);
+    EXPECT_NE(bad.err.find("axis-by-axis, matrix-lsq, tilted-clamp"), std::string::npos) << bad.err;
+}
+
 }  // namespace
 }  // namespace triaxcal::it
