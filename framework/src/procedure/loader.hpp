@@ -23,6 +23,19 @@ procedure load_procedure(const std::string& file, const registry::plugin_registr
 std::vector<excitation_point> preflight(const procedure& p, const bench_description& b,
                                         std::vector<diagnostic>& diags);
 
+/// One excitation point against the exciter's limits: the rule preflight() applies to each
+/// point, and a Lua procedure's excite{...} to each call.
+struct limit_check {
+    std::string problem;      ///< "" when within every limit; else what is wrong, with the numbers
+    bool clippable = false;   ///< an amplitude limit (a frequency out of range is never clipped)
+    double allowed_mps2 = 0;  ///< the largest acceleration every limit allows at this frequency
+};
+limit_check check_limits(const exciter_limits& l, double frequency_hz, double acceleration_mps2);
+/// The note a clipped point carries: "<problem>; clipped to <allowed> m/s^2".
+std::string clipped_note(const limit_check& c);
+/// Peak table acceleration of an amplitude given as acceleration, velocity or displacement.
+double peak_acceleration(const amplitude_spec& a, double frequency_hz);
+
 /// Parse from a string (for the fuzzer and tests); `file` is used in messages only.
 procedure load_procedure_text(const std::string& text, const std::string& file,
                               const registry::plugin_registry& plugins);

@@ -14,8 +14,14 @@ namespace {
 using yaml_check::format_number;
 using yaml_check::format_significant;
 
-/// Peak table acceleration of the requested amplitude at angular frequency w.
-double peak_acceleration(const amplitude_spec& a, double w) {
+bool within(const exciter_limits& l, double a, double w) {
+    return a / (w * w) <= l.stroke_m / 2 && a / w <= l.velocity_mps && a <= l.acceleration_mps2;
+}
+
+}  // namespace
+
+double peak_acceleration(const amplitude_spec& a, double frequency_hz) {
+    const double w = 2 * std::numbers::pi * frequency_hz;
     switch (a.quantity) {
         case amplitude_quantity::acceleration:
             return a.value;
@@ -27,21 +33,16 @@ double peak_acceleration(const amplitude_spec& a, double w) {
     return a.value;
 }
 
-bool within(const exciter_limits& l, double a, double w) {
-    return a / (w * w) <= l.stroke_m / 2 && a / w <= l.velocity_mps && a <= l.acceleration_mps2;
-}
-
-/// What a point beyond the amplitude limits needs, and the largest acceleration all limits
-/// allow at this frequency.
-struct amplitude_check {
-    std::string problem;  ///< "" when within every limit
-    double allowed_mps2 = 0;
-};
-
-amplitude_check check_amplitude(const exciter_limits& l, double f, double a) {
+limit_check check_limits(const exciter_limits& l, double f, double a) {
+    limit_check out;
+    if (f < l.min_frequency_hz || f > l.max_frequency_hz) {
+        out.problem = format_number(f) + " Hz is outside the exciter's frequency range [" +
+                      format_number(l.min_frequency_hz) + ", " +
+                      format_number(l.max_frequency_hz) + "] Hz";
+        return out;
+    }
     const double w = 2 * std::numbers::pi * f;
     const double max_displacement = l.stroke_m / 2;
-    amplitude_check out;
     out.allowed_mps2 =
         std::min({max_displacement * w * w, l.velocity_mps * w, l.acceleration_mps2});
     std::vector<std::string> parts;
@@ -56,6 +57,7 @@ amplitude_check check_amplitude(const exciter_limits& l, double f, double a) {
         parts.push_back("exceeds the acceleration limit " + format_number(l.acceleration_mps2) +
                         " m/s^2");
     if (parts.empty()) return out;
+    out.clippable = true;
     out.problem = format_number(f) + " Hz: " + format_significant(a) + " m/s^2 " + parts[0];
     for (std::size_t i = 1; i < parts.size(); ++i) out.problem += " and " + parts[i];
     // The clipped value must pass the exciter's own check of the same limits, which recomputes
@@ -65,7 +67,9 @@ amplitude_check check_amplitude(const exciter_limits& l, double f, double a) {
     return out;
 }
 
-}  // namespace
+std::string clipped_note(const limit_check& c) {
+    return c.problem + "; clipped to " + format_significant(c.allowed_mps2) + " m/s^2";
+}
 
 std::vector<excitation_point> preflight(const procedure& p, const bench_description& b,
                                         std::vector<diagnostic>& diags) {
@@ -77,36 +81,27 @@ std::vector<excitation_point> preflight(const procedure& p, const bench_descript
         const bool first_mounting = m == 0;
         for (std::size_t k = 0; k < e.frequencies_hz.size(); ++k) {
             const double f = e.frequencies_hz[k];
-            const double w = 2 * std::numbers::pi * f;
             excitation_point pt;
             pt.mounting_index = static_cast<int>(m);
             pt.frequency_hz = f;
-            pt.requested_mps2 = peak_acceleration(e.amplitude, w);
+            pt.requested_mps2 = peak_acceleration(e.amplitude, f);
             pt.acceleration_mps2 = pt.requested_mps2;
             pt.settle_s = std::max(e.settle_s, e.settle_periods / f);
             pt.acquire_s = std::max(e.acquire_s, e.acquire_periods / f);
             pt.repeats = e.repeats;
             if (k < e.frequency_where.size()) pt.where = e.frequency_where[k];
 
-            if (f < l.min_frequency_hz || f > l.max_frequency_hz) {
-                if (first_mounting)
-                    diags.push_back({pt.where, "excitation",
-                                     format_number(f) +
-                                         " Hz is outside the exciter's frequency "
-                                         "range [" +
-                                         format_number(l.min_frequency_hz) + ", " +
-                                         format_number(l.max_frequency_hz) + "] Hz"});
-            } else if (const auto c = check_amplitude(l, f, pt.requested_mps2);
-                       !c.problem.empty()) {
-                if (e.clip) {
+            if (const auto c = check_limits(l, f, pt.requested_mps2); !c.problem.empty()) {
+                if (c.clippable && e.clip) {
                     pt.acceleration_mps2 = c.allowed_mps2;
                     pt.clipped = true;
-                    pt.note =
-                        c.problem + "; clipped to " + format_significant(c.allowed_mps2) + " m/s^2";
+                    pt.note = clipped_note(c);
                 } else if (first_mounting) {
-                    diags.push_back({pt.where, "excitation",
-                                     c.problem + "; lower the amplitude or set on_limit: clip (" +
-                                         format_significant(c.allowed_mps2) + " m/s^2 here)"});
+                    diags.push_back(
+                        {pt.where, "excitation",
+                         c.clippable ? c.problem + "; lower the amplitude or set on_limit: clip (" +
+                                           format_significant(c.allowed_mps2) + " m/s^2 here)"
+                                     : c.problem});
                 }
             }
             points.push_back(std::move(pt));

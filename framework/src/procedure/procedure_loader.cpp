@@ -7,23 +7,23 @@
 
 #include "procedure/excitation_reader.hpp"
 #include "procedure/loader.hpp"
+#include "procedure/metadata_reader.hpp"
 #include "procedure/mounting_reader.hpp"
 #include "procedure/plugin_lookup.hpp"
 #include "input/yaml_check.hpp"
 
 namespace triaxcal::procedure {
 
-namespace {
-
 namespace fs = std::filesystem;
 using yaml_check::checker;
 using yaml_check::field;
 using yaml_check::map_view;
 
+namespace {
 constexpr const char* procedure_format = "triaxcal-procedure/1";
 constexpr const char* always_written_report = "json";
+}  // namespace
 
-/// A file named relative to the procedure's directory; reported when it does not exist.
 std::string read_relative_file(checker& c, const field& f, const fs::path& base_dir) {
     const auto name = c.string(f);
     if (!name) return "";
@@ -108,6 +108,8 @@ void read_limits(checker& c, const field& f, limits_spec& l) {
     if (const auto g = m.get("transverse_max_percent"))
         l.transverse_max_percent = c.number(*g, yaml_check::positive());
 }
+
+namespace {
 
 void read_procedure(checker& c, const YAML::Node& root, const registry::plugin_registry& plugins,
                     procedure& p) {

@@ -1,16 +1,17 @@
 #include "sequencer/run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <ostream>
 
 #include "procedure/loader.hpp"
 #include "recordset/recordset_io.hpp"
 #include "sequencer/analysis.hpp"
-#include "sequencer/bench_session.hpp"
-#include "sequencer/journal.hpp"
+#include "sequencer/session.hpp"
 #include "triaxcal/error.hpp"
 
 namespace triaxcal::sequencer {
@@ -85,30 +86,100 @@ run_inputs load_run_inputs(const registry::plugin_registry& plugins, const std::
     return in;
 }
 
-namespace {
-
-std::string clock(double s) {
-    const long t = std::lround(s);
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
-    return buf;
+calibration_result analyse_run(registry::plugin_registry& plugins, const analysis_request& r) {
+    const record_set rs = recordset::read(r.record_dir);
+    calibration_result result = analyze(plugins, rs, r.method, r.method_parameters, r.uncertainty);
+    for (const auto& n : r.notes) result.notes.push_back("note: " + n);
+    apply_limits(result, r.limits, r.nominal_sensitivity);
+    return result;
 }
 
-/// Reports are listeners: a failing report must not stop the others or the run.
-struct report_set {
-    std::vector<std::pair<std::string, std::shared_ptr<report>>> items;
-    std::ostream& err;
-    template <class F>
-    void each(F&& f) {
-        for (auto& [id, r] : items) {
-            try {
-                f(*r);
-            } catch (const std::exception& e) {
-                err << "warning: report " << id << ": " << e.what() << '\n';
+void walk_plan(procedure_session& session, const run_inputs& in) {
+    for (const auto& st : in.steps.steps) {
+        if (st.kind == step_kind::analyze) break;
+        switch (st.kind) {
+            case step_kind::mount: {
+                const auto mi = static_cast<std::size_t>(st.mounting_index);
+                const auto& m = in.proc.mountings.at(mi);
+                const std::string text = mi < in.proc.mounting_instructions.size() &&
+                                                 !in.proc.mounting_instructions[mi].empty()
+                                             ? in.proc.mounting_instructions[mi]
+                                             : "Mount the DUT: " + m.label;
+                session.mount(st, m, text);
+                break;
             }
+            case step_kind::excite:
+                session.excite(st, in.steps.points.at(static_cast<std::size_t>(st.point_index)));
+                break;
+            case step_kind::acquire: {
+                const auto& pt = in.steps.points.at(static_cast<std::size_t>(st.point_index));
+                const auto& m = in.proc.mountings.at(static_cast<std::size_t>(pt.mounting_index));
+                session.acquire(st, {pt, m, pt.mounting_index, st.repeat}, false);
+                break;
+            }
+            case step_kind::ramp_down: session.ramp_down(st); break;
+            default: break;
         }
     }
-};
+}
+
+namespace {
+
+session_spec yaml_session_spec(const run_inputs& in, const run_settings& s) {
+    session_spec spec;
+    spec.procedure_file = in.proc.file;
+    spec.method = in.proc.method;
+    spec.method_parameters = in.proc.method_parameters;
+    spec.reports = in.proc.reports;
+    spec.bench = &in.bench;
+    spec.dut = &in.dut;
+    spec.out_dir = s.out_dir;
+    spec.seed = s.seed;
+    return spec;
+}
+
+bool run_steps(live_session& session, run_outcome& outcome, const std::function<void()>& steps,
+               const std::function<void(std::exception_ptr)>& classify) {
+    try {
+        steps();
+        return true;
+    } catch (...) {
+        // The bench first: safe state and instruments closed before anything is said.
+        session.close();
+        classify(std::current_exception());
+    }
+    outcome.records = session.records();
+    session.events().write(session.bench_time(), outcome.message);
+    return false;
+}
+
+void classify_failure(std::exception_ptr failure, run_outcome& outcome) {
+    try {
+        std::rethrow_exception(failure);
+    } catch (const aborted& e) {
+        outcome.code = exit_aborted;
+        outcome.message = std::string("aborted: ") + e.what();
+    } catch (const validation_error& e) {
+        outcome.code = exit_invalid;
+        outcome.message = e.what();
+    } catch (const std::exception& e) {
+        outcome.code = exit_error;
+        outcome.message = std::string("error: ") + e.what();
+    }
+}
+
+void analyse_into(live_session& session, run_outcome& outcome, const analysis_request& r,
+                  std::span<const step> steps) {
+    try {
+        calibration_result result = session.analyse(r, steps);
+        outcome.code = result.outcome == verdict::fail ? exit_fail : exit_pass;
+        outcome.result = std::move(result);
+    } catch (const std::exception& e) {
+        outcome.code = exit_error;
+        outcome.message = std::string("analysis failed: ") + e.what();
+        session.events().write(session.bench_time(), outcome.message);
+    }
+}
 
 }  // namespace
 
@@ -121,135 +192,33 @@ run_outcome execute_run(registry::plugin_registry& plugins, const run_inputs& in
         outcome.message = s.out_dir.string() + " already holds a record set; choose another --out";
         return outcome;
     }
-    // Reports are made first: a report plugin that cannot load stops the run before anything,
-    // even the output directory, exists.
-    report_set reports{{}, err};
-    for (const auto& r : in.proc.reports)
-        reports.items.emplace_back(r.format, plugins.make_report(r.format, r.settings));
-    fs::create_directories(s.out_dir);
-    journal log((s.out_dir / "journal.log").string());
-    console_host host(s.console, operator_in, out, err);
-    signal_guard signals;
-
-    run_info info;
-    info.procedure = in.proc.file;
-    info.output_dir = s.out_dir.string();
-    info.bench_id = in.bench.id;
-    info.dut_id = in.dut.id;
-    info.method = in.proc.method;
-    info.seed = s.seed;
-    info.started_utc = utc_now_iso();
-    info.triaxcal_version = TRIAXCAL_VERSION;
-
-    reports.each([&](report& r) { r.on_run_start(info); });
-
-    const auto& steps = in.steps.steps;
-    const int total = static_cast<int>(steps.size());
-    const double bench_total = in.steps.total_bench_time_s();
-    double bench_done = 0;
-    const auto wall_start = std::chrono::steady_clock::now();
-    auto progress = [&](int index, const step& st) {
-        char buf[96];
-        std::snprintf(buf, sizeof buf, "[%3d/%d] %-9s ", index, total, to_string(st.kind));
-        out << buf << st.label << "  (bench " << clock(host.now()) << " elapsed, "
-            << clock(std::max(0.0, bench_total - bench_done)) << " remaining)\n";
-        step_event ev{index, total, to_string(st.kind), st.label, host.now()};
-        reports.each([&](report& r) { r.on_step(ev); });
-    };
-
-    log.write(0, "run " + in.proc.file + " seed " + std::to_string(s.seed));
-    std::unique_ptr<recordset::writer> records;
-    int index = 0;
-    try {
-        bench_session bench(plugins, in.bench, in.dut, s.seed, host, log);
-        bench.open_all();
-        record_set_header header;
-        header.dut_id = in.dut.id;
-        header.output = in.dut.output;
-        header.unit = in.dut.unit;
-        header.dc_response = in.dut.dc_response;
-        header.nominal_sensitivity = in.dut.nominal_sensitivity;
-        header.reference = bench.reference();
-        header.reference_unit = bench.reference_unit();
-        recordset::run_metadata meta{in.proc.file, in.bench.file, in.proc.method, s.seed,
-                                     info.started_utc, TRIAXCAL_VERSION, bench.identities()};
-        records = std::make_unique<recordset::writer>(s.out_dir, header, meta);
-
-        for (const auto& st : steps) {
-            if (st.kind == step_kind::analyze) break;
-            progress(++index, st);
-            switch (st.kind) {
-                case step_kind::mount: {
-                    const auto mi = static_cast<std::size_t>(st.mounting_index);
-                    const auto& m = in.proc.mountings.at(mi);
-                    std::string text = mi < in.proc.mounting_instructions.size() &&
-                                               !in.proc.mounting_instructions[mi].empty()
-                                           ? in.proc.mounting_instructions[mi]
-                                           : "Mount the DUT: " + m.label;
-                    bench.mount(m, text);
-                    break;
-                }
-                case step_kind::excite: {
-                    const auto& pt = in.steps.points.at(static_cast<std::size_t>(st.point_index));
-                    bench.excite({pt.frequency_hz, pt.acceleration_mps2, in.bench.ramp_s});
-                    host.wait(pt.settle_s);
-                    break;
-                }
-                case step_kind::acquire: {
-                    const auto& pt = in.steps.points.at(static_cast<std::size_t>(st.point_index));
-                    record r = bench.acquire(pt.acquire_s);
-                    r.mount = in.proc.mountings.at(static_cast<std::size_t>(pt.mounting_index));
-                    r.mounting_index = pt.mounting_index;
-                    r.frequency_hz = pt.frequency_hz;
-                    r.repeat = st.repeat;
-                    records->append(r, {pt.acceleration_mps2, pt.clipped, host.now()});
-                    break;
-                }
-                case step_kind::ramp_down: bench.ramp_down(); break;
-                default: break;
-            }
-            bench_done += st.bench_time_s;
-        }
-        bench.shutdown();
-    } catch (const aborted& e) {
-        outcome.code = exit_aborted;
-        outcome.message = std::string("aborted: ") + e.what();
-    } catch (const validation_error& e) {
-        outcome.code = exit_invalid;
-        outcome.message = e.what();
-    } catch (const std::exception& e) {
-        outcome.code = exit_error;
-        outcome.message = std::string("error: ") + e.what();
-    }
-    outcome.records = records ? records->size() : 0;
-    if (!outcome.message.empty()) {
-        log.write(host.now(), outcome.message);
-        return outcome;
-    }
+    run_context ctx(s.console, operator_in, out, err);
+    ctx.set_estimate(static_cast<int>(in.steps.steps.size()), in.steps.total_bench_time_s());
+    live_session session(plugins, ctx, yaml_session_spec(in, s));
+    const bool completed = run_steps(
+        session, outcome,
+        [&] {
+            session.open();
+            walk_plan(session, in);
+            session.close();
+        },
+        [&](std::exception_ptr e) { classify_failure(e, outcome); });
+    outcome.records = session.records();
+    if (!completed) return outcome;
 
     // Raw data first: analyse the record set as it is on disk.
-    try {
-        const auto analyze_at = static_cast<std::size_t>(index);
-        progress(++index, steps.at(analyze_at));
-        const record_set rs = recordset::read(s.out_dir);
-        calibration_result result = analyze(plugins, rs, in.proc.method, in.proc.method_parameters);
-        for (const auto& n : in.notes) result.notes.push_back("note: " + n);
-        apply_limits(result, in.proc.limits, in.dut.nominal_sensitivity);
-        for (std::size_t i = analyze_at + 1; i < steps.size(); ++i) progress(++index, steps[i]);
-        reports.each([&](report& r) { r.on_result(info, result); });
-        log.write(host.now(), std::string("verdict ") + to_string(result.outcome));
-        outcome.code = result.outcome == verdict::fail ? exit_fail : exit_pass;
-        outcome.result = std::move(result);
-    } catch (const std::exception& e) {
-        outcome.code = exit_error;
-        outcome.message = std::string("analysis failed: ") + e.what();
-        log.write(host.now(), outcome.message);
-    }
-    const double wall =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-    char buf[128];
-    std::snprintf(buf, sizeof buf, "bench time %s, wall time %.2f s", clock(host.now()).c_str(), wall);
-    out << buf << '\n';
+    const auto& steps = in.steps.steps;
+    const auto analyze_at = static_cast<std::size_t>(
+        std::find_if(steps.begin(), steps.end(),
+                     [](const step& st) { return st.kind == step_kind::analyze; }) -
+        steps.begin());
+    const analysis_request request{s.out_dir,         in.proc.method,
+                                   in.proc.method_parameters, in.proc.limits,
+                                   in.dut.nominal_sensitivity, in.notes,
+                                   bench_uncertainty(in.bench, s.monte_carlo, s.seed)};
+    analyse_into(session, outcome, request,
+                 std::span<const step>(steps).subspan(std::min(analyze_at, steps.size())));
+    ctx.print_times();
     return outcome;
 }
 

@@ -33,6 +33,7 @@ struct run_settings {
     std::filesystem::path out_dir;     ///< created; must not already hold a record set
     unsigned long long seed = 1;
     console_options console;
+    bool monte_carlo = false;          ///< validate each point's uncertainty by Monte Carlo
 };
 
 /// Exit codes, documented in docs/cli.md.
@@ -50,6 +51,11 @@ struct run_outcome {
     std::size_t records = 0;
     std::string message;               ///< why the run stopped, when it did not complete
 };
+
+class procedure_session;
+/// Drive the bench steps of the plan (everything before its analyze step) through `session`:
+/// what execute_run does between opening the bench and analysing the records.
+void walk_plan(procedure_session& session, const run_inputs& in);
 
 run_outcome execute_run(registry::plugin_registry& plugins, const run_inputs& in,
                         const run_settings& s, std::istream& operator_in, std::ostream& out,

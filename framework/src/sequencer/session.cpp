@@ -1,0 +1,216 @@
+#include "sequencer/session.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <ostream>
+
+#include "sequencer/run.hpp"
+#include "triaxcal/error.hpp"
+#include "triaxcal/method_support.hpp"
+
+namespace triaxcal::sequencer {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string clock(double s) {
+    const long t = std::lround(s);
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
+    return buf;
+}
+
+bool same_point(const procedure::excitation_point& a, const procedure::excitation_point& b) {
+    return a.frequency_hz == b.frequency_hz && a.acceleration_mps2 == b.acceleration_mps2;
+}
+
+}  // namespace
+
+run_context::run_context(const console_options& o, std::istream& operator_in, std::ostream& out,
+                         std::ostream& err)
+    : host_(o, operator_in, out, err),
+      out_(out),
+      err_(err),
+      wall_start_(std::chrono::steady_clock::now()) {}
+
+void run_context::set_estimate(int steps, double bench_time_s) {
+    total_ = steps;
+    bench_total_ = bench_time_s;
+}
+
+step_event run_context::begin_step(const step& st) {
+    ++index_;
+    char buf[96];
+    std::snprintf(buf, sizeof buf, "[%3d/%d] %-9s ", index_, total_, to_string(st.kind));
+    out_ << buf << st.label << "  (bench " << clock(host_.now()) << " elapsed, "
+         << clock(std::max(0.0, bench_total_ - bench_done_)) << " remaining)\n";
+    return {index_, total_, to_string(st.kind), st.label, host_.now()};
+}
+
+void run_context::print_times() {
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "bench time %s, wall time %.2f s", clock(host_.now()).c_str(),
+                  wall);
+    out_ << buf << '\n';
+}
+
+void require_fresh_output(const fs::path& dir) {
+    if (fs::exists(dir / "recordset.yaml"))
+        throw validation_error(
+            {{{dir.string(), 0, 0},
+              "",
+              dir.string() + " already holds a record set; choose another --out"}});
+}
+
+live_session::live_session(registry::plugin_registry& plugins, run_context& ctx, session_spec spec)
+    : plugins_(plugins),
+      ctx_(ctx),
+      spec_(std::move(spec)),
+      estimator_(estimator_parameter(spec_.method_parameters)) {
+    for (const auto& r : spec_.reports)
+        reports_.emplace_back(r.format, plugins_.make_report(r.format, r.settings));
+    fs::create_directories(spec_.out_dir);
+    journal_ = journal((spec_.out_dir / "journal.log").string());
+    info_.procedure = spec_.procedure_file;
+    info_.output_dir = spec_.out_dir.string();
+    info_.bench_id = spec_.bench->id;
+    info_.dut_id = spec_.dut->id;
+    info_.method = spec_.method;
+    info_.seed = spec_.seed;
+    info_.started_utc = utc_now_iso();
+    info_.triaxcal_version = TRIAXCAL_VERSION;
+    each_report([&](report& r) { r.on_run_start(info_); });
+    journal_.write(0, "run " + spec_.procedure_file + " seed " + std::to_string(spec_.seed));
+}
+
+live_session::~live_session() { close(); }
+
+template <class F>
+void live_session::each_report(F&& f) {
+    for (auto& [id, r] : reports_) {
+        try {
+            f(*r);
+        } catch (const std::exception& e) {
+            ctx_.err() << "warning: report " << id << ": " << e.what() << '\n';
+        }
+    }
+}
+
+void live_session::open() {
+    const dut_description& dut = *spec_.dut;
+    bench_ = std::make_unique<bench_session>(plugins_, *spec_.bench, dut, spec_.seed, ctx_.host(),
+                                             journal_);
+    bench_->open_all();
+    header_.dut_id = dut.id;
+    header_.output = dut.output;
+    header_.unit = dut.unit;
+    header_.dc_response = dut.dc_response;
+    header_.nominal_sensitivity = dut.nominal_sensitivity;
+    header_.reference = bench_->reference();
+    header_.reference_unit = bench_->reference_unit();
+    recordset::run_metadata meta{spec_.procedure_file, spec_.bench->file, spec_.method,
+                                 spec_.seed,           info_.started_utc, TRIAXCAL_VERSION,
+                                 bench_->identities()};
+    records_ = std::make_unique<recordset::writer>(spec_.out_dir, header_, meta);
+}
+
+void live_session::close() noexcept {
+    if (bench_) bench_->shutdown();
+    running_.reset();
+}
+
+bench_session& live_session::bench() {
+    if (!bench_) throw error("the bench is not open (open() first, or the session has ended)");
+    return *bench_;
+}
+
+void live_session::begin(const step& st) {
+    const step_event ev = ctx_.begin_step(st);
+    each_report([&](report& r) { r.on_step(ev); });
+}
+
+void live_session::mount(const step& st, const mounting& m, const std::string& instruction) {
+    begin(st);
+    bench().mount(m, instruction);
+    running_.reset();
+    ctx_.end_step(st);
+}
+
+void live_session::excite(const step& st, const procedure::excitation_point& pt) {
+    begin(st);
+    bench_session& b = bench();
+    if (!(b.exciting() && running_ && same_point(*running_, pt))) {
+        running_.reset();
+        b.excite({pt.frequency_hz, pt.acceleration_mps2, spec_.bench->ramp_s});
+        running_ = pt;
+    }
+    ctx_.host().wait(pt.settle_s);
+    ctx_.end_step(st);
+}
+
+std::optional<record_amplitudes> live_session::acquire(const step& st, const acquisition_request& a,
+                                                       bool fit) {
+    begin(st);
+    const procedure::excitation_point& pt = a.point;
+    record r = bench().acquire(pt.acquire_s);
+    r.mount = a.mount;
+    r.mounting_index = a.mounting_index;
+    r.frequency_hz = pt.frequency_hz;
+    r.repeat = a.repeat;
+    records_->append(r, {pt.acceleration_mps2, pt.clipped, ctx_.host().now()});
+    ctx_.end_step(st);
+    if (!fit) return std::nullopt;
+    return estimate_amplitudes(r, header_, estimator_);
+}
+
+void live_session::ramp_down(const step& st) {
+    begin(st);
+    bench().ramp_down();
+    running_.reset();
+    ctx_.end_step(st);
+}
+
+void live_session::prompt(const step& st, const std::string& text) {
+    begin(st);
+    journal_.write(ctx_.host().now(), "prompt " + text);
+    ctx_.host().prompt(text);
+    ctx_.end_step(st);
+}
+
+void live_session::log(bool warning, const std::string& text) {
+    journal_.write(ctx_.host().now(), (warning ? "warning: " : "info: ") + text);
+    if (warning)
+        ctx_.host().log_warning(text);
+    else
+        ctx_.host().log_info(text);
+}
+
+double live_session::bench_time() const { return ctx_.host().now(); }
+
+bool live_session::exciting() const { return bench_ && bench_->exciting(); }
+
+calibration_result live_session::analyse(const analysis_request& r, std::span<const step> steps) {
+    if (!steps.empty()) begin(steps.front());
+    calibration_result result = analyse_run(plugins_, r);
+    for (std::size_t i = 1; i < steps.size(); ++i) begin(steps[i]);
+    each_report([&](report& rep) { rep.on_result(info_, result); });
+    journal_.write(ctx_.host().now(), std::string("verdict ") + to_string(result.outcome));
+    result_ = result;
+    return result;
+}
+
+void live_session::add_report(const procedure::report_spec& r) {
+    auto made = plugins_.make_report(r.format, r.settings);
+    reports_.emplace_back(r.format, made);
+    try {
+        made->on_run_start(info_);
+        if (result_) made->on_result(info_, *result_);
+    } catch (const std::exception& e) {
+        ctx_.err() << "warning: report " << r.format << ": " << e.what() << '\n';
+    }
+}
+
+}  // namespace triaxcal::sequencer
