@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "cli/arguments.hpp"
+#include "cli/lua_commands.hpp"
 #include "budget/budget_file.hpp"
 #include "cli/summary.hpp"
 #include "procedure/loader.hpp"
@@ -30,9 +31,13 @@ constexpr const char* usage_text = R"(usage: triaxcal <command> [options]
 
 commands:
   run PROCEDURE [--bench FILE] [--dut FILE] [--out DIR] [--seed N] [--yes] [--realtime] [--quiet]
+      [--monte-carlo]
       run a calibration procedure on the bench; writes the record set and the reports to DIR
   validate FILE [--bench FILE] [--dut FILE]
       check a procedure (with its bench and DUT), a bench or a DUT file; nothing moves
+      (a Lua procedure, *.lua, is run in plan mode and its steps listed; run and validate of
+      one also take --dut FILE... for a batch, --set NAME=VALUE, --instruction-budget N and
+      --memory-limit-mb N)
   analyze DIR [--method ID] [--out DIR2] [--param NAME=VALUE]... [--report ID]...
           [--budget FILE] [--monte-carlo] [--seed N]
       analyse a record set offline (budget: the bench's, unless given)
@@ -95,9 +100,11 @@ int guarded(std::ostream& err, F&& f) {
 
 int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
     return guarded(err, [&] {
-        const arguments a = parse_arguments(args, {"bench", "dut", "out", "seed"},
-                                            {"yes", "realtime", "quiet"});
+        const arguments a = parse_arguments(args, with_lua_options({"bench", "dut", "out", "seed"}),
+                                            {"yes", "realtime", "quiet", "monte-carlo"});
         if (a.positional.size() != 1) throw error("run needs exactly one PROCEDURE file");
+        if (is_lua_procedure(a.positional[0])) return run_lua(a, in, out, err);
+        refuse_lua_options(a);
         registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
         const sequencer::run_inputs inputs =
             sequencer::load_run_inputs(plugins, a.positional[0], a.option("bench"), a.option("dut"));
@@ -107,6 +114,7 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
         s.console.assume_yes = a.flag("yes");
         s.console.realtime = a.flag("realtime");
         s.console.quiet = a.flag("quiet");
+        s.monte_carlo = a.flag("monte-carlo");
         if (&in == &std::cin) s.console.input_fd = 0;
         out << "triaxcal " << TRIAXCAL_VERSION << ": " << inputs.proc.name << "\n  method "
             << inputs.proc.method << ", bench " << inputs.bench.id << ", DUT " << inputs.dut.id
@@ -130,9 +138,11 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
 
 int validate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     return guarded(err, [&] {
-        const arguments a = parse_arguments(args, {"bench", "dut"}, {});
+        const arguments a = parse_arguments(args, with_lua_options({"bench", "dut"}), {});
         if (a.positional.size() != 1) throw error("validate needs exactly one FILE");
         const std::string& file = a.positional[0];
+        if (is_lua_procedure(file)) return validate_lua(a, out, err);
+        refuse_lua_options(a);
         registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
         const std::string fmt = format_of(file);
         if (fmt.rfind("triaxcal-bench/", 0) == 0) {

@@ -1,6 +1,7 @@
 // C++ callbacks as Lua functions, arguments, values and userdata handles. The rule throughout:
 // a Lua error (longjmp) is raised only from a frame that owns no C++ object, after every
 // destructor has run; C++ exceptions never cross Lua's C frames.
+#include <algorithm>
 #include <new>
 
 #include "lua/runtime.hpp"
@@ -23,6 +24,16 @@ int invoke(lua_State* L, callback_entry& entry) noexcept {
             throw error(entry.name + ": too many results");
         for (const value& v : results) push_value(L, v);
         return static_cast<int>(results.size());
+    } catch (const validation_error& e) {
+        rt.callback_exception = std::current_exception();
+        lua_settop(L, base);
+        // Diagnostics the host has already located (at a script line) keep their own places.
+        const auto& d = e.diagnostics();
+        if (d.empty() || d.front().where.line <= 0)
+            luaL_where(L, 1);
+        else
+            lua_pushliteral(L, "");
+        lua_pushstring(L, e.what());
     } catch (const std::exception& e) {
         rt.callback_exception = std::current_exception();
         lua_settop(L, base);
@@ -36,7 +47,91 @@ int invoke(lua_State* L, callback_entry& entry) noexcept {
     }
     lua_concat(L, 2);
     rt.callback_message = lua_tostring(L, -1);
+    if (rt.is_fatal && rt.is_fatal(rt.callback_exception)) arm_fatal_hook(L);
     return -1;
+}
+
+constexpr int max_table_depth = 16;
+
+std::string key_path(const std::string& base, const std::string& key) { return base + "." + key; }
+
+value read_plain(lua_State* L, int index, const std::string& path, int depth);
+
+/// The table at `index` (absolute) as plain data, read raw. Throws triaxcal::error.
+table read_table(lua_State* L, int index, const std::string& path, int depth) {
+    if (depth > max_table_depth)
+        throw error(path + ": tables nested more than " + std::to_string(max_table_depth) +
+                    " deep (a table that contains itself?)");
+    if (!lua_checkstack(L, 3)) throw error(path + ": stack overflow reading the table");
+    table t;
+    const lua_Unsigned n = lua_rawlen(L, index);
+    for (lua_Unsigned i = 1; i <= n; ++i) {
+        lua_rawgeti(L, index, static_cast<lua_Integer>(i));
+        if (lua_isnil(L, -1)) {
+            lua_pop(L, 1);
+            throw error(path + "[" + std::to_string(i) + "]: a list must not have holes");
+        }
+        t.items.push_back(
+            read_plain(L, lua_gettop(L), path + "[" + std::to_string(i) + "]", depth));
+        lua_pop(L, 1);
+    }
+    lua_pushnil(L);
+    while (lua_next(L, index) != 0) {
+        // Keys are inspected by type only: lua_tostring would convert a number key in place and
+        // break the traversal.
+        if (lua_type(L, -2) == LUA_TSTRING) {
+            std::size_t size = 0;
+            const char* k = lua_tolstring(L, -2, &size);
+            std::string name(k, size);
+            t.fields.emplace_back(name, read_plain(L, lua_gettop(L), key_path(path, name), depth));
+        } else {
+            int exact = 0;
+            const lua_Integer i =
+                lua_type(L, -2) == LUA_TNUMBER ? lua_tointegerx(L, -2, &exact) : 0;
+            if (!exact || i < 1 || static_cast<lua_Unsigned>(i) > n)
+                throw error(path + ": keys must be names or list positions 1..n, got a " +
+                            std::string(luaL_typename(L, -2)) + " key");
+        }
+        lua_pop(L, 1);
+    }
+    std::sort(t.fields.begin(), t.fields.end(),
+              [](const auto& a, const auto& b) { return a.first < b.first; });
+    return t;
+}
+
+value read_plain(lua_State* L, int index, const std::string& path, int depth) {
+    switch (lua_type(L, index)) {
+        case LUA_TTABLE:
+            return make_table(read_table(L, index, path, depth + 1));
+        case LUA_TBOOLEAN:
+        case LUA_TNUMBER:
+        case LUA_TSTRING:
+            return to_value(L, index);
+        case LUA_TUSERDATA: {
+            value v = to_value(L, index);
+            if (std::holds_alternative<handle>(v)) return v;
+            break;
+        }
+        default:
+            break;
+    }
+    throw error(path + ": expected plain data (a boolean, number, string or table), got a " +
+                std::string(luaL_typename(L, index)));
+}
+
+void push_table(lua_State* L, const table& t) {
+    if (!lua_checkstack(L, 3)) throw error("lua: stack overflow building a table");
+    lua_createtable(L, static_cast<int>(t.items.size()), static_cast<int>(t.fields.size()));
+    lua_Integer i = 0;
+    for (const value& v : t.items) {
+        push_value(L, v);
+        lua_rawseti(L, -2, ++i);
+    }
+    for (const auto& [name, v] : t.fields) {
+        lua_pushlstring(L, name.data(), name.size());
+        push_value(L, v);
+        lua_rawset(L, -3);
+    }
 }
 
 int trampoline(lua_State* L) {
@@ -70,7 +165,12 @@ void push_value(lua_State* L, const value& v) {
         lua_pushnumber(L, *d);
     else if (const auto* s = std::get_if<std::string>(&v))
         lua_pushlstring(L, s->data(), s->size());
-    else {
+    else if (const auto* t = std::get_if<table_ptr>(&v)) {
+        if (*t)
+            push_table(L, **t);
+        else
+            lua_pushnil(L);
+    } else {
         const handle& h = std::get<handle>(v);
         if (luaL_getmetatable(L, h.type.c_str()) != LUA_TTABLE) {
             lua_pop(L, 1);
@@ -144,6 +244,44 @@ std::string arguments::string(int index) const {
     std::size_t size = 0;
     const char* s = lua_tolstring(L_, index, &size);
     return std::string(s, size);
+}
+
+value arguments::get(int index) const { return to_value(L_, index); }
+
+table_ptr arguments::table(int index) const {
+    if (lua_type(L_, index) != LUA_TTABLE) wrong_type(index, "table");
+    return make_table(read_table(L_, lua_absindex(L_, index), std::string(function_), 1));
+}
+
+std::vector<frame> arguments::lua_frames(int depth) const {
+    std::vector<frame> out;
+    lua_Debug ar;
+    for (int level = 1; static_cast<int>(out.size()) < depth && lua_getstack(L_, level, &ar) != 0;
+         ++level) {
+        lua_getinfo(L_, "Sl", &ar);
+        if (ar.currentline <= 0) continue;
+        const char* source =
+            ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
+        out.push_back({source, ar.currentline});
+    }
+    return out;
+}
+
+bool arguments::main_thread() const {
+    const bool main = lua_pushthread(L_) == 1;
+    lua_pop(L_, 1);
+    return main;
+}
+
+const value* table::find(std::string_view name) const {
+    for (const auto& [k, v] : fields)
+        if (k == name) return &v;
+    return nullptr;
+}
+
+table& table::set(std::string name, value v) {
+    fields.emplace_back(std::move(name), std::move(v));
+    return *this;
 }
 
 std::shared_ptr<void> arguments::handle_object(int index, const std::string& type) const {

@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <list>
 #include <lua.hpp>
 #include <string>
@@ -37,6 +38,9 @@ struct state::runtime {
     // The last exception a callback converted to a Lua error, and the message it became.
     std::exception_ptr callback_exception;
     std::string callback_message;
+    // A fatal callback exception (see state::set_fatal_exceptions) ends the run.
+    std::function<bool(const std::exception_ptr&)> is_fatal;
+    bool fatal = false;
     std::list<callback_entry> callbacks;  ///< stable addresses, referenced as light userdata
 };
 
@@ -55,6 +59,10 @@ private:
     state::runtime& rt_;
     bool was_;
 };
+
+/// After a fatal callback exception: makes the count hook of `L` raise the callback's message at
+/// every instruction until the run ends (defined in state.cpp).
+void arm_fatal_hook(lua_State* L);
 
 /// Pushes a C closure calling `entry` (defined in callback.cpp).
 void push_callback(lua_State* L, callback_entry& entry);

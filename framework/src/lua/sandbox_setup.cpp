@@ -130,6 +130,86 @@ print = function(...)
   host_print(concat(parts, "\t"))
 end
 
+-- Pattern matching runs in C, out of the instruction hook's reach, and backtracks: a matcher
+-- with k repetitions (*, +, -) may try every split of the subject among them. A call whose
+-- worst case, #pattern * C(n + k, k) * (n + 1 start positions unless anchored), is beyond
+-- pattern_step_limit is refused before it starts.
+local pattern_step_limit = 1e9
+local byte, format = string.byte, string.format
+
+local function skip_set(p, i)  -- p[i] is '['; returns the index after the closing ']'
+  i = i + 1
+  if byte(p, i) == 94 then i = i + 1 end  -- '^'
+  local first = true
+  while i <= #p do
+    local c = byte(p, i)
+    if c == 93 and not first then return i + 1 end  -- ']'
+    i = i + (c == 37 and 2 or 1)  -- '%' escapes the next character
+    first = false
+  end
+  return i
+end
+
+local function repetitions(p)
+  local k, i, n = 0, 1, #p
+  if byte(p, 1) == 94 then i = 2 end
+  while i <= n do
+    local c, quantifiable = byte(p, i), true
+    if c == 37 then  -- '%'
+      local e = byte(p, i + 1)
+      if e == 98 then i, quantifiable = i + 4, false          -- %bxy
+      elseif e == 102 then i, quantifiable = skip_set(p, i + 2), false  -- %f[set]
+      else i = i + 2 end
+    elseif c == 91 then i = skip_set(p, i)  -- '['
+    elseif c == 40 or c == 41 then i, quantifiable = i + 1, false  -- captures
+    else i = i + 1 end
+    local q = byte(p, i)
+    if quantifiable and (q == 42 or q == 43 or q == 45) then k, i = k + 1, i + 1
+    elseif quantifiable and q == 63 then i = i + 1 end
+  end
+  return k, byte(p, 1) == 94
+end
+
+local function check_pattern(name, s, p)
+  if (type(s) ~= "string" and type(s) ~= "number") or (type(p) ~= "string" and type(p) ~= "number") then
+    return  -- the library function reports the bad argument itself
+  end
+  s, p = tostring(s), tostring(p)
+  local n = #s
+  local k, anchored = repetitions(p)
+  local steps = #p * (anchored and 1 or n + 1)
+  for j = 1, k do
+    steps = steps * (n + j) / j
+    if steps > pattern_step_limit then break end
+  end
+  if steps > pattern_step_limit then
+    error(format("%s: a pattern with %d repetition%s on a %d-byte subject could take up to %.2g "
+                 .. "steps, beyond the limit of %.2g (pattern matching runs outside the instruction "
+                 .. "budget); match a shorter subject or use a simpler pattern",
+                 name, k, k == 1 and "" or "s", n, steps, pattern_step_limit), 3)
+  end
+end
+
+do
+  local find, match, gmatch, gsub = string.find, string.match, string.gmatch, string.gsub
+  string.find = function(s, p, init, plain)
+    if not plain then check_pattern("string.find", s, p) end
+    return find(s, p, init, plain)
+  end
+  string.match = function(s, p, ...)
+    check_pattern("string.match", s, p)
+    return match(s, p, ...)
+  end
+  string.gmatch = function(s, p, ...)
+    check_pattern("string.gmatch", s, p)
+    return gmatch(s, p, ...)
+  end
+  string.gsub = function(s, p, ...)
+    check_pattern("string.gsub", s, p)
+    return gsub(s, p, ...)
+  end
+end
+
 -- libraries
 local real_string
 string.dump = nil

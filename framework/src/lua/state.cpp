@@ -45,7 +45,7 @@ void* allocate(void* ud, void* ptr, std::size_t osize, std::size_t nsize) {
 void count_hook(lua_State* L, lua_Debug*) {
     state::runtime& rt = owner(L).rt();
     if (!rt.limited) return;
-    if (!rt.budget_exhausted && !rt.memory_exhausted) {
+    if (!rt.budget_exhausted && !rt.memory_exhausted && !rt.fatal) {
         rt.executed += static_cast<std::uint64_t>(lua_gethookcount(L));
         if (rt.executed <= rt.lim.instruction_budget) {
             lua_sethook(L, count_hook, LUA_MASKCOUNT, rt.hook_interval);
@@ -55,6 +55,11 @@ void count_hook(lua_State* L, lua_Debug*) {
     }
     lua_sethook(L, count_hook, LUA_MASKCOUNT, 1);
     rt.enforce = false;  // the message must not be refused; the next run() resets it
+    if (rt.fatal && !rt.budget_exhausted && !rt.memory_exhausted) {
+        // Already located at the callback's calling line.
+        lua_pushlstring(L, rt.callback_message.data(), rt.callback_message.size());
+        lua_error(L);
+    }
     const std::string& m = rt.budget_exhausted ? rt.budget_message : rt.memory_message;
     luaL_where(L, 0);
     lua_pushlstring(L, m.data(), m.size());
@@ -105,6 +110,12 @@ bool split_location(const std::string& m, std::string& src, int& line, std::stri
 
 }  // namespace
 
+void arm_fatal_hook(lua_State* L) {
+    state::runtime& rt = owner(L).rt();
+    rt.fatal = true;
+    if (rt.limited) lua_sethook(L, count_hook, LUA_MASKCOUNT, 1);
+}
+
 script_error::script_error(std::string file, int line, std::string message, std::string traceback,
                            std::exception_ptr cause)
     : error(located(file, line, message, traceback)),
@@ -147,7 +158,7 @@ value state::run_chunk(std::string_view text, const std::string& file, bool limi
     runtime& rt = *rt_;
     stack_guard guard(L_);
     if (!lua_checkstack(L_, 4)) throw error("lua: stack overflow in the host");
-    rt.memory_exhausted = rt.budget_exhausted = false;
+    rt.memory_exhausted = rt.budget_exhausted = rt.fatal = false;
     rt.executed = 0;
     rt.hook_interval =
         static_cast<int>(std::clamp<std::uint64_t>(rt.lim.instruction_budget, 1, 1000));
@@ -175,6 +186,8 @@ value state::run_chunk(std::string_view text, const std::string& file, bool limi
         rt.limited = false;
     }
     rt.enforce = false;
+    if (status == LUA_OK && rt.fatal)  // the chunk returned before the hook could raise
+        throw script_error(file, 0, rt.callback_message, "", rt.callback_exception);
     if (status == LUA_OK && !(limited && rt.memory_exhausted)) return to_value(L_, -1);
     if (status == LUA_OK) {  // the script caught the refusal and finished before the hook ran
         lua_gc(L_, LUA_GCCOLLECT);
@@ -237,6 +250,19 @@ void state::set_function(const std::string& table_name, const std::string& name,
     push_function(std::move(fn));
     rt_->callbacks.back().name = table_name + "." + name;
     lua_rawset(L_, -3);
+}
+
+void state::set_global(const std::string& name, const value& v) {
+    stack_guard guard(L_);
+    host_section host(*rt_);
+    lua_rawgeti(L_, LUA_REGISTRYINDEX, LUA_RIDX_GLOBALS);
+    lua_pushstring(L_, name.c_str());
+    push_value(L_, v);
+    lua_rawset(L_, -3);
+}
+
+void state::set_fatal_exceptions(std::function<bool(const std::exception_ptr&)> is_fatal) {
+    rt_->is_fatal = std::move(is_fatal);
 }
 
 void state::push_function(callback fn) {

@@ -54,8 +54,34 @@ struct handle {
     std::shared_ptr<void> object;
 };
 
-/// A Lua value crossing the C++ boundary (tables stay on the Lua side).
-using value = std::variant<std::monostate, bool, std::int64_t, double, std::string, handle>;
+struct table;
+/// A table crossing the boundary, as plain data (see table).
+using table_ptr = std::shared_ptr<const table>;
+
+/// A Lua value crossing the C++ boundary. Tables cross as copies of their plain data: a callback
+/// reads an argument table with arguments::table() and may return a table_ptr as a result.
+using value =
+    std::variant<std::monostate, bool, std::int64_t, double, std::string, handle, table_ptr>;
+
+/// A Lua table as plain data: its array part t[1..n] and its string-keyed fields (sorted by
+/// name when read from Lua, so anything derived from them does not depend on hash order).
+struct table {
+    std::vector<value> items;
+    std::vector<std::pair<std::string, value>> fields;
+    /// The field `name`, or nullptr.
+    const value* find(std::string_view name) const;
+    /// Appends a field (for tables the host builds; names are not checked for duplicates).
+    table& set(std::string name, value v);
+};
+
+/// Builds a table_ptr from a table filled by the caller.
+inline table_ptr make_table(table t) { return std::make_shared<const table>(std::move(t)); }
+
+/// Where a Lua function is in its source: the chunk's file name and the current line.
+struct frame {
+    std::string file;
+    int line = 0;
+};
 
 /// Builds a handle value of a type defined with state::define_handle_type.
 template <class T>
@@ -75,6 +101,18 @@ public:
     std::int64_t integer(int index) const;  ///< integer or integral float
     bool boolean(int index) const;          ///< a true boolean, not truthiness
     std::string string(int index) const;    ///< a string (numbers are refused)
+    /// Argument `index` as it is (a table or function reads as nil: use table() for tables).
+    value get(int index) const;
+    /// Argument `index` as a plain-data table (raw access: a metatable is not consulted).
+    /// Keys must be names or the array indices 1..n; values booleans, numbers, strings, handles
+    /// or such tables (nested at most 16 deep). Anything else throws a triaxcal::error naming
+    /// the offending key as `function.key.key`.
+    table_ptr table(int index) const;
+    /// The Lua functions on the call stack, innermost (the caller of this callback) first; at
+    /// most `depth` of them. Frames without a line (C functions) are skipped.
+    std::vector<frame> lua_frames(int depth = 16) const;
+    /// True when the callback was called from the script's main thread, not a coroutine.
+    bool main_thread() const;
     /// The object of a handle of `type`, or an error if argument `index` is anything else.
     template <class T>
     std::shared_ptr<T> object(int index, const std::string& type) const {
@@ -134,6 +172,13 @@ public:
     void set_function(const std::string& name, callback fn);
     /// Sets `table_name.name` (the global table is created if absent).
     void set_function(const std::string& table_name, const std::string& name, callback fn);
+    /// Sets global `name` to `v` (raw: a metatable on the globals is not consulted).
+    void set_global(const std::string& name, const value& v);
+    /// Which exceptions thrown by a callback end the script for good: after the callback
+    /// returns with its error, every further instruction raises it again (as an exhausted budget
+    /// does), so a script cannot catch it with pcall and carry on. For faults the host must act
+    /// on at once, such as an operator abort or an instrument failure. Default: none.
+    void set_fatal_exceptions(std::function<bool(const std::exception_ptr&)> is_fatal);
     /// Pushes a Lua function calling `fn` onto the stack.
     void push_function(callback fn);
     /// Pushes a value (a handle needs its type defined first).

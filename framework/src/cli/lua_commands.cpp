@@ -1,0 +1,148 @@
+#include "cli/lua_commands.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/summary.hpp"
+#include "lua/procedure_runner.hpp"
+#include "triaxcal/error.hpp"
+
+namespace triaxcal::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::uint64_t positive_integer(const arguments& a, const std::string& name,
+                               std::uint64_t fallback) {
+    const std::string text = a.option(name);
+    if (text.empty()) return fallback;
+    std::size_t used = 0;
+    unsigned long long v = 0;
+    try {
+        v = std::stoull(text, &used);
+    } catch (const std::exception&) {
+        used = 0;
+    }
+    if (used != text.size() || v == 0 || text[0] == '-')
+        throw error("--" + name + " expects a positive integer, got \"" + text + "\"");
+    return v;
+}
+
+lua::procedure_request request_of(const arguments& a) {
+    lua::procedure_request r;
+    r.script = a.positional.at(0);
+    r.bench_override = a.option("bench");
+    r.dut_overrides = a.all("dut");
+    for (const auto& s : a.all("set")) {
+        const auto eq = s.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw error("--set expects NAME=VALUE, got \"" + s + "\"");
+        r.settings.emplace_back(s.substr(0, eq), s.substr(eq + 1));
+    }
+    r.resource_limits.instruction_budget =
+        positive_integer(a, "instruction-budget", r.resource_limits.instruction_budget);
+    r.resource_limits.memory_limit = static_cast<std::size_t>(
+        positive_integer(a, "memory-limit-mb", r.resource_limits.memory_limit >> 20) << 20);
+    r.library_directory = lua::default_library_directory();
+    return r;
+}
+
+std::string dut_list(const lua::procedure_plan& p) {
+    if (p.duts.size() == 1) return "DUT " + p.duts.front().dut.id;
+    std::string s = std::to_string(p.duts.size()) + " DUTs";
+    for (std::size_t i = 0; i < p.duts.size(); ++i) s += (i ? ", " : ": ") + p.duts[i].dut.id;
+    return s;
+}
+
+void print_notes(const lua::procedure_plan& p, std::ostream& out) {
+    for (const auto& n : p.notes) out << "  note: " << n << '\n';
+    for (const auto& w : p.warnings) out << "  warning: " << w << '\n';
+}
+
+}  // namespace
+
+bool is_lua_procedure(const std::string& file) { return fs::path(file).extension() == ".lua"; }
+
+namespace {
+const std::set<std::string> lua_only{"set", "instruction-budget", "memory-limit-mb"};
+}  // namespace
+
+std::set<std::string> with_lua_options(std::set<std::string> options) {
+    options.insert(lua_only.begin(), lua_only.end());
+    return options;
+}
+
+void refuse_lua_options(const arguments& a) {
+    for (const auto& name : lua_only)
+        if (!a.all(name).empty())
+            throw error("--" + name + " applies to Lua procedures (.lua) only");
+}
+
+int validate_lua(const arguments& a, std::ostream& out, std::ostream&) {
+    registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+    const lua::procedure_plan p = lua::plan_procedure(plugins, request_of(a));
+    const std::string file = a.positional.at(0);
+    out << file << ": valid procedure \"" << p.meta.name << "\" (method " << p.meta.method
+        << ", bench " << p.bench.id << ", " << dut_list(p) << ")\n  " << p.mounting_count()
+        << " mountings, " << p.point_count() << " excitation points, " << p.step_count()
+        << " steps, " << p.bench_time_s() << " s of bench time\n";
+    print_notes(p, out);
+    int index = 0;
+    const int total = p.step_count();
+    for (const auto& d : p.duts)
+        for (const auto& st : d.steps.steps) {
+            char head[64];
+            std::snprintf(head, sizeof head, "  [%3d/%d] %-9s ", ++index, total,
+                          sequencer::to_string(st.kind));
+            out << head << st.label;
+            if (st.where.line > 0) out << "  (" << st.where.str() << ")";
+            out << '\n';
+        }
+    return sequencer::exit_pass;
+}
+
+int run_lua(const arguments& a, std::istream& in, std::ostream& out, std::ostream& err) {
+    registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+    const lua::procedure_request r = request_of(a);
+    // Plan mode first: nothing moves, nothing is created, unless every step is within limits.
+    const lua::procedure_plan p = lua::plan_procedure(plugins, r);
+    sequencer::run_settings s;
+    const std::string first_dut = p.duts.empty() ? "batch" : p.duts.front().dut.id;
+    s.out_dir = a.option("out").empty()
+                    ? sequencer::default_out_dir(p.duts.size() == 1 ? first_dut : "batch")
+                    : fs::path(a.option("out"));
+    s.seed = std::stoull(a.option("seed", "1"));
+    s.console.assume_yes = a.flag("yes");
+    s.console.realtime = a.flag("realtime");
+    s.console.quiet = a.flag("quiet");
+    s.monte_carlo = a.flag("monte-carlo");
+    if (&in == &std::cin) s.console.input_fd = 0;
+    out << "triaxcal " << TRIAXCAL_VERSION << ": " << p.meta.name << "\n  method " << p.meta.method
+        << ", bench " << p.bench.id << ", " << dut_list(p) << ", seed " << s.seed << "\n  "
+        << p.step_count() << " steps, " << p.bench_time_s() << " s of bench time (planned), output "
+        << s.out_dir.string() << '\n';
+    print_notes(p, out);
+    const lua::procedure_outcome outcome = lua::run_procedure(plugins, r, p, s, in, out, err);
+    for (const auto& d : outcome.duts) {
+        if (!d.result) continue;
+        print_summary(*d.result, out);
+        out << "results: " << (d.out_dir / "results.json").string() << '\n';
+    }
+    if (outcome.duts.size() > 1) {
+        out << "\nbatch: " << outcome.duts.size() << " DUTs\n";
+        for (const auto& d : outcome.duts)
+            out << "  " << d.dut_id << "  "
+                << (d.result ? to_string(d.result->outcome) : "not analysed") << "  "
+                << d.out_dir.string() << '\n';
+    }
+    if (!outcome.message.empty()) {
+        err << outcome.message << '\n';
+        err << "bench left in its safe state; " << outcome.records << " record(s) kept in "
+            << (outcome.records_dir.empty() ? s.out_dir : outcome.records_dir).string() << '\n';
+    }
+    return outcome.code;
+}
+
+}  // namespace triaxcal::cli
