@@ -4,6 +4,7 @@
 add_library(triaxcal_sim SHARED
   src/daq_model.cpp
   src/dut_model.cpp
+  src/environment_model.cpp
   src/random.cpp
   src/table.cpp
   src/world.cpp)

@@ -32,3 +32,8 @@ roles:
     plugin: sim-positioner
     settings:
       angle_tolerance_deg: 0.05 # each mounting is off by up to this much about each axis
+  environment:                  # optional role: read with every acquisition
+    plugin: sim-environment
+    settings:
+      temperature_c: 23.0
+      drift_c_per_hour: 0.5

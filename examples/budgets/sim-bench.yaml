@@ -10,6 +10,8 @@ methods:
     contributions:
       # sim-exciter transverse_percent 0.1: lateral and vertical table motion of 0.1 %.
       - {source: bench transverse motion, distribution: rectangular, relative_range_percent: 0.10}
+      # From the temperatures sim-environment records with every acquisition.
+      - {source: temperature, temperature_coefficient_percent_per_c: 0.02, reference_temperature_c: 23.0}
     angles:
       # sim-positioner angle_tolerance_deg 0.05: each mounting rotated within ±0.05° about
       # each DUT axis, drawn anew at every mounting.
@@ -21,6 +23,8 @@ methods:
   tilted-clamp:
     contributions:
       - {source: bench transverse motion, distribution: rectangular, relative_range_percent: 0.10}
+      # From the temperatures sim-environment records with every acquisition.
+      - {source: temperature, temperature_coefficient_percent_per_c: 0.02, reference_temperature_c: 23.0}
     angles:
       misalignment: {tolerance_deg: 0.05, between_mountings: independent}
     # The simulated MEMS has transverse sensitivities up to 1.4 %; through Eq. 19 at the
@@ -31,6 +35,8 @@ methods:
   matrix-lsq:
     contributions:
       - {source: bench transverse motion, distribution: rectangular, relative_range_percent: 0.10}
+      # From the temperatures sim-environment records with every acquisition.
+      - {source: temperature, temperature_coefficient_percent_per_c: 0.02, reference_temperature_c: 23.0}
     angles:
       misalignment: {tolerance_deg: 0.05, between_mountings: independent}
     mountings:

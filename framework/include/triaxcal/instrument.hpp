@@ -3,6 +3,7 @@
 /// instrument before the first step and closes them in reverse order on every exit path.
 /// An instrument never sees results; a method never sees an instrument.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,7 +34,7 @@ public:
 
 /// Given to an instrument factory.
 struct instrument_context {
-    std::string role;                 ///< "exciter", "reference", "daq", "dut", "positioner"
+    std::string role;                 ///< "exciter", "reference", "daq", "dut", "positioner", "environment"
     std::string bench_id;             ///< instruments of one simulated bench share one world
     parameter_map settings;           ///< checked against the manifest, defaults filled in
     const dut_description* dut = nullptr;  ///< the sensor under test
@@ -118,6 +119,18 @@ class TRIAXCAL_API positioner : public virtual instrument {
 public:
     /// Returns when the DUT is mounted as `nominal` (the table must be at rest).
     virtual void mount(const mounting& nominal, const std::string& instruction) = 0;
+};
+
+/// The bench's environment (temperature and humidity), read with every acquisition: a certificate
+/// states the environmental conditions, and a budget's temperature row uses them. Optional role.
+struct environment_reading {
+    std::optional<double> temperature_c;
+    std::optional<double> humidity_percent;   ///< relative humidity
+};
+
+class TRIAXCAL_API environment_sensor : public virtual instrument {
+public:
+    virtual environment_reading read() = 0;
 };
 
 using instrument_factory = std::unique_ptr<instrument> (*)(const instrument_context&);

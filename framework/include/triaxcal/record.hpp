@@ -1,7 +1,8 @@
 #pragma once
-/// Raw acquisitions and the record set they form on disk (format triaxcal-recordset/1,
+/// Raw acquisitions and the record set they form on disk (format triaxcal-recordset/2,
 /// see docs/record-set.md). A method sees only these.
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,10 +26,12 @@ struct record {
     std::vector<double> ref;   ///< reference channel (velocity m/s or acceleration m/s²)
     std::vector<double> dut_t; ///< DUT time base (own clock), empty when synchronized
     std::array<std::vector<double>, 3> dut;  ///< DUT output x, y, z (on t or on dut_t)
+    std::optional<double> temperature_c;     ///< at the acquisition, when the bench has an environment sensor
+    std::optional<double> humidity_percent;
 };
 
 struct record_set_header {
-    std::string format = "triaxcal-recordset/1";
+    std::string format = "triaxcal-recordset/2";
     std::string dut_id;
     output_kind output = output_kind::digital;
     std::string unit = "m/s^2";

@@ -58,6 +58,11 @@ struct monte_carlo_check {
     bool passed = false;
 };
 
+/// Mean, smallest and largest of a quantity over the records of a point.
+struct observed_range {
+    double mean = 0, min = 0, max = 0;
+};
+
 struct point_uncertainty {
     double coverage_probability = 0.9545;  ///< NaN when a fixed coverage factor was used
     std::array<std::optional<axis_uncertainty>, 3> main;
@@ -91,6 +96,9 @@ struct calibration_point {
     std::vector<double> covariance;
     /// Filled by the host from the bench's budget and the method's model (not by the method).
     std::optional<point_uncertainty> uncertainty;
+    /// The environment during the point's records (host-filled; empty without a sensor).
+    std::optional<observed_range> temperature_c;
+    std::optional<observed_range> humidity_percent;
 };
 
 struct calibration_result {

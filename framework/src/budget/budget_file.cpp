@@ -92,7 +92,8 @@ std::optional<std::array<double, 3>> read_per_axis_percent(yc::checker& c, const
 
 std::optional<relative_contribution> read_relative(yc::checker& c, const yc::field& f,
                                                    bool needs_source, const std::string& source) {
-    std::vector<std::string> keys = {"distribution", "relative_range_percent", "divisor", "dof"};
+    std::vector<std::string> keys = {"distribution", "relative_range_percent", "divisor", "dof",
+                                     "temperature_coefficient_percent_per_c", "reference_temperature_c"};
     if (needs_source) keys.push_back("source");
     yc::map_view m(c, f, keys);
     if (!m.is_map()) return std::nullopt;
@@ -107,7 +108,12 @@ std::optional<relative_contribution> read_relative(yc::checker& c, const yc::fie
     r.divisor = default_divisor(r.shape);
     if (auto d = m.get("divisor"))
         if (auto v = read_divisor(c, *d)) r.divisor = *v;
-    if (auto v = m.require("relative_range_percent"))
+    if (auto t = m.get("temperature_coefficient_percent_per_c"))
+        if (auto v = c.number(*t, yc::non_negative())) r.temperature_coefficient = *v / 100.0;
+    if (auto t = m.get("reference_temperature_c"))
+        if (auto v = c.number(*t, {-100.0, 200.0, false})) r.reference_temperature_c = *v;
+    // A temperature-coefficient row may omit the range: it is then computed from data only.
+    if (auto v = r.temperature_coefficient ? m.get("relative_range_percent") : m.require("relative_range_percent"))
         if (auto a = read_per_axis_percent(c, *v)) r.range = *a;
     if (auto d = m.get("dof"))
         if (auto v = c.number(*d, yc::positive())) r.dof = *v;

@@ -21,6 +21,11 @@ struct relative_contribution {
     double divisor = 1;
     std::array<double, 3> range{};   ///< relative variability range per axis x, y, z
     double dof = uncertainty::infinite_dof;
+    /// A temperature row computed from the recorded temperatures: the sensitivity changes by
+    /// this fraction per °C away from `reference_temperature_c`; the half-width of the
+    /// (rectangular) effect is coefficient·max|T − T_ref| over the point's records.
+    std::optional<double> temperature_coefficient;
+    double reference_temperature_c = 23.0;
     std::array<double, 3> standard() const {
         return {range[0] / divisor, range[1] / divisor, range[2] / divisor};
     }

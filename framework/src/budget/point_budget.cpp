@@ -1,6 +1,8 @@
 #include "budget/point_budget.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <set>
 
@@ -88,6 +90,25 @@ point_data nominal_point(const method_budget& b, double frequency_hz) {
     return d;
 }
 
+relative_contribution temperature_contribution(const relative_contribution& c,
+                                               const observed_range& t, std::string& note) {
+    // The sensitivity is not corrected for temperature: its deviation at the recorded
+    // temperatures is a bound, taken as the half-width of a rectangular distribution.
+    const double deviation = std::max(std::abs(t.min - c.reference_temperature_c),
+                                      std::abs(t.max - c.reference_temperature_c));
+    relative_contribution r = c;
+    const double a = *c.temperature_coefficient * deviation;
+    r.range = {a, a, a};
+    r.shape = uncertainty::distribution::rectangular;
+    r.divisor = std::sqrt(3.0);
+    char buf[200];
+    std::snprintf(buf, sizeof buf,
+                  "recorded %.2f–%.2f °C, reference %.2f °C, coefficient %.3g %%/°C: half-width %.3g %%",
+                  t.min, t.max, c.reference_temperature_c, 100 * *c.temperature_coefficient, 100 * a);
+    note = buf;
+    return r;
+}
+
 point_uncertainty evaluate_point(const point_data& data, const estimator_function& estimate,
                                  const method_budget* budget, const calibration_point& point,
                                  const evaluation_options& options) {
@@ -110,6 +131,15 @@ point_uncertainty evaluate_point(const point_data& data, const estimator_functio
                 continue;
             }
             declared_repeatability = declared_repeatability || is_repeatability;
+            if (c.temperature_coefficient && data.temperature_c) {
+                std::string note;
+                rows.add_declared(temperature_contribution(c, *data.temperature_c, note), note);
+                continue;
+            }
+            if (c.temperature_coefficient)
+                out.notes.push_back(c.source + ": no temperature recorded; " +
+                                    (c.range == std::array<double, 3>{} ? "row omitted" : "declared range used"));
+            if (c.temperature_coefficient && c.range == std::array<double, 3>{}) continue;
             rows.add_declared(c);
         }
     const bool fit_offset = rows.add_noise_rows(data, estimate, !type_a && !declared_repeatability, !type_a);

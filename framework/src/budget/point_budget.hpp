@@ -24,6 +24,7 @@ struct point_data {
     std::vector<record_amplitudes> amplitudes;
     std::vector<mounting> mountings;   ///< nominal, one per record
     std::vector<int> repeats;          ///< one per record
+    std::optional<observed_range> temperature_c;   ///< recorded with the records, if any
 };
 
 /// The estimator of a method at one frequency, as the budget calls it.
@@ -49,6 +50,11 @@ void synthesize(const point_data& data, const point_estimate& e, std::span<const
 /// The mountings of `data` grouped by position (equal nominal motion and up vectors are one
 /// physical mounting, whatever the repeat or frequency): the position of each record.
 std::vector<int> mounting_positions(std::span<const mounting> mountings, int& count);
+
+/// A contribution with a temperature coefficient made concrete from the recorded range: half-width
+/// coefficient·max|T − T_ref|, rectangular; `note` says how it was obtained.
+relative_contribution temperature_contribution(const relative_contribution& c,
+                                               const observed_range& t, std::string& note);
 
 /// Evaluate the budget of one point. `budget` may be null (data-derived rows only); `point` is
 /// the method's own result for this frequency (its covariance gives the fit rows).

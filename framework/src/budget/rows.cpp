@@ -193,8 +193,8 @@ bool row_builder::add_repeatability(const point_data& data, const estimator_func
     return true;
 }
 
-void row_builder::add_declared(const relative_contribution& c) {
-    budget_row row{c.source, "type-b", u::to_string(c.shape), c.divisor, stored_dof(c.dof), "", {}};
+void row_builder::add_declared(const relative_contribution& c, const std::string& note) {
+    budget_row row{c.source, "type-b", u::to_string(c.shape), c.divisor, stored_dof(c.dof), note, {}};
     const auto standard = c.standard();
     for (int i = 0; i < 3; ++i) {
         const double ui = standard[static_cast<std::size_t>(i)];

@@ -42,7 +42,7 @@ public:
     bool add_repeatability(const point_data& data, const estimator_function& estimate);
     /// A declared relative contribution (c = 1 on the main sensitivity of each axis; a gain-like
     /// effect on the transverse entries and offsets of that output axis).
-    void add_declared(const relative_contribution& c);
+    void add_declared(const relative_contribution& c, const std::string& note = "");
     /// The records' own noise propagated through the estimator: the noise row (when `noise`)
     /// and its offset–sensitivity part as its own row (when `offset` and the fit has offsets).
     /// Returns whether an offset row was added.

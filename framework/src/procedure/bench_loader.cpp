@@ -146,11 +146,12 @@ void read_bench(checker& c, const YAML::Node& root, const registry::plugin_regis
 
     const auto roles_field = m.require("roles");
     if (!roles_field) return;
-    map_view roles(c, *roles_field, {"exciter", "reference", "daq", "dut", "positioner"});
+    map_view roles(c, *roles_field, {"exciter", "reference", "daq", "dut", "positioner", "environment"});
     if (!roles.is_map()) return;
     for (const char* role : {"exciter", "reference", "daq", "dut"})
         if (const auto r = roles.require(role)) read_role(c, *r, role, plugins, b);
 
+    if (const auto r = roles.get("environment")) read_role(c, *r, "environment", plugins, b);
     if (const auto r = roles.get("positioner")) {
         read_role(c, *r, "positioner", plugins, b);
         return;

@@ -116,6 +116,13 @@ void writer::write_index() const {
             << YAML::Key << "acceleration_mps2" << YAML::Value << e.note.acceleration_mps2
             << YAML::Key << "clipped" << YAML::Value << e.note.clipped << YAML::Key
             << "bench_time_s" << YAML::Value << e.note.bench_time_s << YAML::EndMap;
+        if (r.temperature_c || r.humidity_percent) {
+            out << YAML::Key << "environment" << YAML::Value << YAML::Flow << YAML::BeginMap;
+            if (r.temperature_c) out << YAML::Key << "temperature_c" << YAML::Value << *r.temperature_c;
+            if (r.humidity_percent)
+                out << YAML::Key << "humidity_percent" << YAML::Value << *r.humidity_percent;
+            out << YAML::EndMap;
+        }
         out << YAML::EndMap;
     }
     out << YAML::EndSeq << YAML::EndMap;

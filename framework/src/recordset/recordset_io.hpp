@@ -1,5 +1,5 @@
 #pragma once
-/// Record sets on disk, format triaxcal-recordset/1 (docs/record-set.md): DIR/recordset.yaml plus
+/// Record sets on disk, format triaxcal-recordset/2 (docs/record-set.md): DIR/recordset.yaml plus
 /// one CSV per acquisition. A run writes each record as soon as it is taken, so its output
 /// directory is a valid record set at every moment; `triaxcal analyze` reads it back.
 #include <filesystem>
@@ -11,7 +11,9 @@
 
 namespace triaxcal::recordset {
 
-inline constexpr const char* format_string = "triaxcal-recordset/1";
+inline constexpr const char* format_string = "triaxcal-recordset/2";
+/// Still read: /1 is /2 without the records' `environment`.
+inline constexpr const char* legacy_format_string = "triaxcal-recordset/1";
 
 /// Provenance stored beside the records (not needed to analyse them).
 struct run_metadata {

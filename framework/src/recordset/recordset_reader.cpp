@@ -47,7 +47,7 @@ void read_reference(checker& c, const field& f, record_set_header& h) {
 
 void read_record(checker& c, const field& f, std::vector<record>& out) {
     map_view m(c, f, {"file", "dut_file", "synchronized", "mounting", "mounting_index",
-                      "frequency_hz", "repeat", "excitation"});
+                      "frequency_hz", "repeat", "excitation", "environment"});
     if (!m.is_map()) return;
     record r;
     if (const auto s = m.get("synchronized")) r.synchronized = c.boolean(*s).value_or(true);
@@ -65,6 +65,11 @@ void read_record(checker& c, const field& f, std::vector<record>& out) {
     if (const auto fr = m.require("frequency_hz"))
         r.frequency_hz = c.number(*fr, yaml_check::positive()).value_or(0);
     if (const auto rep = m.get("repeat")) r.repeat = c.integer(*rep, 0, 1000000).value_or(0);
+    if (const auto env = m.get("environment")) {
+        map_view e(c, *env, {"temperature_c", "humidity_percent"});
+        if (const auto t = e.get("temperature_c")) r.temperature_c = c.number(*t, {-100.0, 200.0, false});
+        if (const auto h = e.get("humidity_percent")) r.humidity_percent = c.number(*h, {0.0, 100.0, false});
+    }
     // `excitation` is provenance (as commanded); its presence is allowed, its content not needed.
     out.push_back(std::move(r));
 }
@@ -93,7 +98,11 @@ record_set read_text(const std::string& yaml_text, const std::string& file, cons
     checker c(file, diags);
     record_set rs;
     const field top{YAML::Node(), root, ""};
-    if (yaml_check::check_format(c, root, format_string)) {
+    if (yaml_check::check_format(c, root,
+                                  root.IsMap() && root["format"].IsScalar() &&
+                                          root["format"].Scalar() == legacy_format_string
+                                      ? legacy_format_string
+                                      : format_string)) {
         map_view m(c, top, {"format", "dut", "reference", "gravity_mps2", "run", "instruments", "records"});
         if (m.is_map()) {
             if (const auto d = m.require("dut")) read_dut(c, *d, rs.header);

@@ -137,7 +137,7 @@ bool parse_abi(const std::string& s, std::uint32_t& major, std::uint32_t& minor)
 
 void parse_roles(reader& r, const YAML::Node& n, manifest& m) {
     static constexpr std::string_view known[] = {"exciter", "reference", "daq", "dut",
-                                                 "positioner"};
+                                                 "positioner", "environment"};
     if (!n.IsSequence() || n.size() == 0) {
         r.fail(n, "roles", "expected a non-empty sequence of roles, got " + describe(n));
         return;

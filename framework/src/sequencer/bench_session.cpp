@@ -9,7 +9,10 @@ namespace triaxcal::sequencer {
 
 namespace {
 const std::vector<std::string>& role_order() {
-    static const std::vector<std::string> order{"exciter", "reference", "daq", "dut", "positioner"};
+    // The first five are required (bench_loader fills positioner with operator-prompt); an
+    // environment sensor is optional and opened last.
+    static const std::vector<std::string> order{"exciter", "reference", "daq", "dut", "positioner",
+                                                "environment"};
     return order;
 }
 
@@ -31,7 +34,10 @@ bench_session::bench_session(registry::plugin_registry& plugins,
     unsigned long long role_seed = seed;
     for (const auto& role : role_order()) {
         const auto it = bench.roles.find(role);
-        if (it == bench.roles.end()) throw error("bench " + bench.id + ": no instrument bound to role " + role);
+        if (it == bench.roles.end()) {
+            if (role == "environment") continue;
+            throw error("bench " + bench.id + ": no instrument bound to role " + role);
+        }
         instrument_context ctx;
         ctx.role = role;
         ctx.bench_id = bench.id;
@@ -47,6 +53,7 @@ bench_session::bench_session(registry::plugin_registry& plugins,
         if (role == "daq") daq_ = as_role<daq>(b.object, role, b.plugin);
         if (role == "dut") dut_ = as_role<dut_reader>(b.object, role, b.plugin);
         if (role == "positioner") positioner_ = as_role<positioner>(b.object, role, b.plugin);
+        if (role == "environment") environment_ = as_role<environment_sensor>(b.object, role, b.plugin);
     }
 }
 
@@ -107,6 +114,12 @@ record bench_session::acquire(double duration_s) {
     r.ref = std::move(block.ref);
     if (!d.synchronized) r.dut_t = std::move(d.t);
     r.dut = std::move(d.xyz);
+    if (environment_) {
+        const environment_reading e =
+            guarded(instruments_.back(), "read", [&] { return environment_->read(); });
+        r.temperature_c = e.temperature_c;
+        r.humidity_percent = e.humidity_percent;
+    }
     return r;
 }
 

@@ -26,12 +26,13 @@ public:
     bench_session(const bench_session&) = delete;
     bench_session& operator=(const bench_session&) = delete;
 
-    /// Open in role order exciter, reference, daq, dut, positioner; if one fails, the ones
+    /// Open in role order exciter, reference, daq, dut, positioner (, environment); if one fails, the ones
     /// already open are closed (reverse) and the error propagates.
     void open_all();
     void mount(const mounting& m, const std::string& instruction);
     void excite(const excitation& e);
-    /// Arm the DAQ and the DUT reader, let the acquisition time pass, fetch both.
+    /// Arm the DAQ and the DUT reader, let the acquisition time pass, fetch both (and read the
+    /// environment sensor, if the bench has one).
     record acquire(double duration_s);
     void ramp_down();
     /// Ramp down (emergency stop if that fails) and close everything in reverse. Idempotent.
@@ -61,6 +62,7 @@ private:
     daq* daq_ = nullptr;
     dut_reader* dut_ = nullptr;
     positioner* positioner_ = nullptr;
+    environment_sensor* environment_ = nullptr;   ///< optional role; last in instruments_
     bool exciting_ = false;
     bool shut_down_ = false;
 };

@@ -1,5 +1,6 @@
 #include "sequencer/point_uncertainty.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "budget/monte_carlo_check.hpp"
@@ -7,6 +8,21 @@
 #include "triaxcal/method_support.hpp"
 
 namespace triaxcal::sequencer {
+
+namespace {
+
+std::optional<observed_range> observed(const std::vector<double>& v) {
+    if (v.empty()) return std::nullopt;
+    observed_range r{0, v.front(), v.front()};
+    for (double x : v) {
+        r.mean += x / static_cast<double>(v.size());
+        r.min = std::min(r.min, x);
+        r.max = std::max(r.max, x);
+    }
+    return r;
+}
+
+}  // namespace
 
 void add_uncertainties(method& estimator, const std::string& method, const parameter_map& params,
                        const record_set& records, const uncertainty_settings& u,
@@ -32,12 +48,18 @@ void add_uncertainties(method& estimator, const std::string& method, const param
         budget::point_data d;
         d.header = records.header;
         d.frequency_hz = g.frequency_hz;
+        std::vector<double> temperatures, humidities;
         for (std::size_t k : g.records) {
             const record& r = records.records[k];
             d.amplitudes.push_back(estimate_amplitudes(r, records.header, est));
             d.mountings.push_back(r.mount);
             d.repeats.push_back(r.repeat);
+            if (r.temperature_c) temperatures.push_back(*r.temperature_c);
+            if (r.humidity_percent) humidities.push_back(*r.humidity_percent);
         }
+        point->temperature_c = observed(temperatures);
+        point->humidity_percent = observed(humidities);
+        d.temperature_c = point->temperature_c;
         try {
             point->uncertainty = budget::evaluate_point(d, f, mb, *point, u.options);
             if (u.monte_carlo)

@@ -133,6 +133,10 @@ json point_json(const triaxcal::calibration_point& p) {
         j["covariance"] = square(p.covariance, n);
     }
     j["uncertainty"] = p.uncertainty ? uncertainty_json(*p.uncertainty, p.parameters.size()) : json(nullptr);
+    auto range = [](const std::optional<triaxcal::observed_range>& r) {
+        return r ? json{{"mean", r->mean}, {"min", r->min}, {"max", r->max}} : json(nullptr);
+    };
+    j["environment"] = {{"temperature_c", range(p.temperature_c)}, {"humidity_percent", range(p.humidity_percent)}};
     return j;
 }
 

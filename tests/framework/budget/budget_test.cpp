@@ -285,5 +285,31 @@ TEST(data_rows, transverse_row_from_a_prior_matrix_calibration) {
     EXPECT_THROW(evaluate_point(other, tilted_clamp_estimator(), &b, calibration_point{}, {}), analysis_error);
 }
 
+// A temperature row from the recorded temperatures: coefficient 0.02 %/°C, reference 20 °C,
+// recorded 22.5–23.5 °C → half-width 0.02 % · 3.5 = 0.07 %, rectangular: u = 0.07 %/√3. Without
+// recorded temperatures the declared fallback range is used, and said.
+TEST(data_rows, temperature_row_uses_the_recorded_temperatures) {
+    method_budget b;
+    b.mountings.push_back(clamp_mounting(35, 45));
+    relative_contribution t;
+    t.source = "temperature";
+    t.temperature_coefficient = 0.0002;
+    t.reference_temperature_c = 20.0;
+    t.range = {0.001, 0.001, 0.001};
+    t.divisor = 1;
+    b.contributions.push_back(t);
+    point_data d = nominal_point(b);
+    d.temperature_c = observed_range{23.0, 22.5, 23.5};
+    const auto u = evaluate_point(d, tilted_clamp_estimator(), &b, calibration_point{}, {});
+    const budget_row& r = row(u, "temperature");
+    EXPECT_EQ(r.distribution, "rectangular");
+    for (int i = 0; i < 3; ++i)
+        EXPECT_NEAR(r.axes[static_cast<std::size_t>(i)]->relative_standard, 0.0002 * 3.5 / std::sqrt(3.0), 1e-15);
+    const auto fallback = evaluate(b, tilted_clamp_estimator());
+    EXPECT_DOUBLE_EQ(row(fallback, "temperature").axes[0]->relative_standard, 0.001);
+    ASSERT_FALSE(fallback.notes.empty());
+    EXPECT_NE(fallback.notes[0].find("no temperature recorded"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace triaxcal::budget

@@ -76,6 +76,14 @@ TEST(uncertainty_runs, matrix_lsq_points_carry_noise_offset_and_covariance) {
         ASSERT_NE(offset, nullptr);
         EXPECT_GT((*offset)["axes"]["z"]["relative_standard"].get<double>(),
                   (*offset)["axes"]["x"]["relative_standard"].get<double>());
+        // sim-environment (23 °C, drifting 0.5 °C/h) read with every record; the budget's
+        // temperature row is computed from it.
+        const auto& t = p["environment"]["temperature_c"];
+        ASSERT_FALSE(t.is_null());
+        EXPECT_NEAR(t["mean"].get<double>(), 23.0, 0.3);
+        EXPECT_LE(t["min"].get<double>(), t["max"].get<double>());
+        ASSERT_NE(row(p, "temperature"), nullptr);
+        EXPECT_NE((*row(p, "temperature"))["note"].get<std::string>().find("recorded"), std::string::npos);
         const auto& c = u["covariance"];
         ASSERT_EQ(c.size(), 12u);
         for (std::size_t a = 0; a < 12; ++a) {
