@@ -211,7 +211,7 @@ std::vector<value> procedure_api::declare(const arguments& a) {
     const yaml_check::field root{YAML::Node(), node, "procedure"};
     yaml_check::map_view m(c, root,
                            {"name", "method", "method_parameters", "bench", "dut", "duts",
-                            "reports", "limits", "on_limit"});
+                            "reports", "limits", "on_limit", "uncertainty"});
     meta_.file = script;
     if (const auto name = m.require("name")) {
         meta_.name = c.string(*name).value_or("");
@@ -230,6 +230,7 @@ std::vector<value> procedure_api::declare(const arguments& a) {
             dut_files_.push_back(procedure::read_relative_file(c, item, base_dir));
     procedure::read_reports(c, m, plugins_, meta_);
     if (const auto l = m.get("limits")) procedure::read_limits(c, *l, meta_.limits);
+    if (const auto u = m.get("uncertainty")) procedure::read_uncertainty(c, *u, meta_.uncertainty);
     if (const auto o = m.get("on_limit"))
         clip_by_default_ = c.choice(*o, {"refuse", "clip"}).value_or("refuse") == "clip";
     relocate(diags, 0, at);
@@ -392,7 +393,8 @@ calibration_result procedure_api::analyse(dut_state& d, const std::string& metho
         d.limits,
         d.dut->nominal_sensitivity,
         d.notes,
-        sequencer::bench_uncertainty(bench_, settings_.monte_carlo, settings_.seed)};
+        sequencer::bench_uncertainty(bench_, settings_.monte_carlo || meta_.uncertainty.monte_carlo,
+                                     settings_.seed)};
     d.result = d.live->analyse(r, steps);
     return *d.result;
 }

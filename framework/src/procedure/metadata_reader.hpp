@@ -29,4 +29,7 @@ void read_reports(yaml_check::checker& c, const yaml_check::map_view& m,
 /// A `limits` map: main_tolerance_percent, transverse_max_percent (each > 0).
 void read_limits(yaml_check::checker& c, const yaml_check::field& f, limits_spec& l);
 
+/// An `uncertainty` map: monte_carlo (boolean).
+void read_uncertainty(yaml_check::checker& c, const yaml_check::field& f, uncertainty_spec& u);
+
 }  // namespace triaxcal::procedure

@@ -58,6 +58,11 @@ struct report_spec {
     source_location where;
 };
 
+/// `uncertainty:` of a procedure: how its results' uncertainties are checked.
+struct uncertainty_spec {
+    bool monte_carlo = false;   ///< validate each point's GUM result by Monte Carlo (as --monte-carlo)
+};
+
 struct limits_spec {
     std::optional<double> main_tolerance_percent;  ///< |S_ii/nominal − 1| ≤ tol
     std::optional<double> transverse_max_percent;  ///< |S_ij/S_jj| ≤ max (where determined)
@@ -74,6 +79,7 @@ struct procedure {
     excitation_spec excitation;
     std::vector<report_spec> reports;   ///< always contains "json"
     limits_spec limits;
+    uncertainty_spec uncertainty;
     std::string bench_file;   ///< resolved relative to the procedure's directory; "" if not named
     std::string dut_file;
 };

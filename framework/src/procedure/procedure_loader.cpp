@@ -109,6 +109,11 @@ void read_limits(checker& c, const field& f, limits_spec& l) {
         l.transverse_max_percent = c.number(*g, yaml_check::positive());
 }
 
+void read_uncertainty(checker& c, const field& f, uncertainty_spec& u) {
+    map_view m(c, f, {"monte_carlo"});
+    if (const auto g = m.get("monte_carlo")) u.monte_carlo = c.boolean(*g).value_or(false);
+}
+
 namespace {
 
 void read_procedure(checker& c, const YAML::Node& root, const registry::plugin_registry& plugins,
@@ -116,7 +121,7 @@ void read_procedure(checker& c, const YAML::Node& root, const registry::plugin_r
     if (!yaml_check::check_format(c, root, procedure_format)) return;
     map_view m(c, field{YAML::Node(), root, ""},
                {"format", "name", "method", "method_parameters", "bench", "dut", "mountings",
-                "excitation", "reports", "limits"});
+                "excitation", "reports", "limits", "uncertainty"});
     if (!m.is_map()) return;
 
     if (const auto name = m.require("name")) {
@@ -136,6 +141,7 @@ void read_procedure(checker& c, const YAML::Node& root, const registry::plugin_r
     if (const auto e = m.require("excitation")) read_excitation(c, *e, p.excitation);
     read_reports(c, m, plugins, p);
     if (const auto l = m.get("limits")) read_limits(c, *l, p.limits);
+    if (const auto u = m.get("uncertainty")) read_uncertainty(c, *u, p.uncertainty);
 }
 
 }  // namespace

@@ -215,7 +215,7 @@ run_outcome execute_run(registry::plugin_registry& plugins, const run_inputs& in
     const analysis_request request{s.out_dir,         in.proc.method,
                                    in.proc.method_parameters, in.proc.limits,
                                    in.dut.nominal_sensitivity, in.notes,
-                                   bench_uncertainty(in.bench, s.monte_carlo, s.seed)};
+                                   bench_uncertainty(in.bench, s.monte_carlo || in.proc.uncertainty.monte_carlo, s.seed)};
     analyse_into(session, outcome, request,
                  std::span<const step>(steps).subspan(std::min(analyze_at, steps.size())));
     ctx.print_times();

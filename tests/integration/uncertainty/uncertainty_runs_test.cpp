@@ -153,6 +153,32 @@ TEST(uncertainty_runs, monte_carlo_validates_the_gum_result) {
     }
 }
 
+// The procedure key `uncertainty: {monte_carlo: true}` does what --monte-carlo does; a wrong
+// value is refused at its line before anything moves.
+TEST(uncertainty_runs, procedure_key_asks_for_monte_carlo) {
+    const auto dir = temp_dir("unc-mc-key");
+    std::filesystem::create_directories(dir);
+    auto procedure = [&](const std::string& value) {
+        const auto file = dir / ("p-" + value + ".yaml");
+        std::ofstream(file) << "format: triaxcal-procedure/1\nname: mc\nmethod: tilted-clamp\n"
+                            << "bench: " << source("examples/benches/sim.yaml") << "\n"
+                            << "dut: " << source("examples/duts/mems-sim.yaml") << "\n"
+                            << "mountings:\n  - {fixture: clamp, theta_deg: 35, alpha_deg: 45}\n"
+                            << "excitation: {frequencies_hz: [2], amplitude: {acceleration_mps2: 1.0}, "
+                               "settle_periods: 1, acquire_periods: 10}\n"
+                            << "uncertainty: {monte_carlo: " << value << "}\n";
+        return file.string();
+    };
+    const auto r = triaxcal_cli({"run", procedure("true"), "--out", (dir / "run").string(), "--yes", "--quiet"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = read_json(dir / "run" / "results.json");
+    EXPECT_TRUE(j["points"][0]["uncertainty"]["monte_carlo"]["x"]["passed"].get<bool>());
+    const auto bad = triaxcal_cli({"validate", procedure("often")});
+    EXPECT_EQ(bad.code, 2);
+    EXPECT_NE(bad.err.find(":9:"), std::string::npos) << bad.err;
+    EXPECT_NE(bad.err.find("uncertainty.monte_carlo"), std::string::npos) << bad.err;
+}
+
 // A bench whose budget file is broken is refused before anything moves, at the budget's line.
 TEST(uncertainty_runs, a_bad_budget_stops_the_run_before_the_bench_moves) {
     const auto dir = temp_dir("unc-bad-budget");
