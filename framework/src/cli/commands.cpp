@@ -150,6 +150,19 @@ int validate(const std::vector<std::string>& args, std::ostream& out, std::ostre
             out << file << ": valid bench " << b.id << " (" << b.roles.size() << " roles)\n";
             return static_cast<int>(sequencer::exit_pass);
         }
+        if (fmt.rfind("triaxcal-budget/", 0) == 0) {
+            const auto b = budget::load_budget(file);
+            for (const auto& [id, m] : b.methods)
+                if (!plugins.find(id, "method")) {
+                    const std::string s = plugins.suggest(id, "method");
+                    throw error(file + ": methods." + id + ": no method plugin \"" + id + "\"" +
+                                (s.empty() ? std::string() : "; did you mean \"" + s + "\"?"));
+                }
+            out << file << ": valid budget" << (b.name.empty() ? "" : " \"" + b.name + "\"") << " for";
+            for (const auto& [id, m] : b.methods) out << ' ' << id;
+            out << '\n';
+            return static_cast<int>(sequencer::exit_pass);
+        }
         if (fmt.rfind("triaxcal-dut/", 0) == 0) {
             const auto d = procedure::load_dut(file);
             out << file << ": valid DUT " << d.id << (d.simulation ? " (simulated)" : "") << '\n';
