@@ -12,6 +12,21 @@ namespace {
 
 using object_ptr = std::shared_ptr<void>;
 
+/// Pushes "file:line: " of the innermost Lua function on the call stack: the calling line, as
+/// luaL_where(L, 1) gives it, or, when the callback was called from C (pcall, table.sort, …),
+/// the line of the Lua code that called that.
+void push_where(lua_State* L) {
+    lua_Debug ar;
+    for (int level = 1; lua_getstack(L, level, &ar) != 0; ++level) {
+        lua_getinfo(L, "Sl", &ar);
+        if (ar.currentline > 0) {
+            lua_pushfstring(L, "%s:%d: ", ar.short_src, ar.currentline);
+            return;
+        }
+    }
+    lua_pushliteral(L, "");
+}
+
 /// Runs the callback; returns the number of results pushed, or -1 with the error message
 /// (located at the calling line, as luaL_error would) on top of the stack.
 int invoke(lua_State* L, callback_entry& entry) noexcept {
@@ -30,19 +45,19 @@ int invoke(lua_State* L, callback_entry& entry) noexcept {
         // Diagnostics the host has already located (at a script line) keep their own places.
         const auto& d = e.diagnostics();
         if (d.empty() || d.front().where.line <= 0)
-            luaL_where(L, 1);
+            push_where(L);
         else
             lua_pushliteral(L, "");
         lua_pushstring(L, e.what());
     } catch (const std::exception& e) {
         rt.callback_exception = std::current_exception();
         lua_settop(L, base);
-        luaL_where(L, 1);
+        push_where(L);
         lua_pushstring(L, e.what());
     } catch (...) {
         rt.callback_exception = std::current_exception();
         lua_settop(L, base);
-        luaL_where(L, 1);
+        push_where(L);
         lua_pushstring(L, (entry.name + ": unknown C++ exception").c_str());
     }
     lua_concat(L, 2);

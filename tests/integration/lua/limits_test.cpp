@@ -1,0 +1,59 @@
+// A Lua procedure's limits decide the verdict as a YAML procedure's do: out of limits is
+// "fail" and exit code 1; limits{...} in the script replaces those of procedure{...}.
+#include <gtest/gtest.h>
+
+#include "lua_run_support.hpp"
+#include "run_helpers.hpp"
+
+using namespace triaxcal::it;
+namespace fs = std::filesystem;
+
+namespace {
+
+// The simulated MEMS's main sensitivities are 1.012, 0.987, 1.021 (dut file): 1.2 %, 1.3 % and
+// 2.1 % off nominal, its largest transverse one 1.4 % of its main one. Noise and mounting
+// errors move them by < 0.3 % (tests/integration/procedures), so limits of 0.5 % / 1 % fail and
+// 3 % / 5 % pass with margin.
+const char* body =
+    "for _, alpha in ipairs{45, 135, 225, 315} do\n"
+    "  mount{fixture = 'clamp', theta_deg = 35, alpha_deg = alpha}\n"
+    "  excite{frequency_hz = 2, acceleration_mps2 = 1, settle_periods = 3}\n"
+    "  acquire{periods = 10}\n"
+    "end\n";
+
+}  // namespace
+
+TEST(lua_limits, out_of_limits_is_a_fail_with_exit_code_1) {
+    scratch dir("fail");
+    const fs::path script =
+        dir.write("tight.lua",
+                  sim_procedure("matrix-lsq", "limits = {main_tolerance_percent = 10}") +
+                      "limits{main_tolerance_percent = 0.5, transverse_max_percent = 1}\n" + body);
+    const fs::path out = dir.path() / "run";
+    const auto r =
+        triaxcal_cli({"run", script.string(), "--yes", "--quiet", "--out", out.string()});
+    EXPECT_EQ(r.code, 1) << r.out << r.err;
+    const auto res = read_json(out / "results.json");
+    EXPECT_EQ(res["verdict"], "fail");
+    std::string notes;
+    for (const auto& n : res["notes"]) notes += n.get<std::string>() + "\n";
+    EXPECT_NE(notes.find("fail: 2 Hz: S_zz"), std::string::npos) << notes;
+    EXPECT_NE(notes.find("(limit ±0.5 %)"), std::string::npos) << notes;
+    EXPECT_NE(notes.find("transverse |S_xy / S_yy|"), std::string::npos) << notes;
+    EXPECT_NE(r.out.find("verdict: fail"), std::string::npos) << r.out;
+}
+
+TEST(lua_limits, within_limits_is_a_pass_with_exit_code_0) {
+    scratch dir("pass");
+    const fs::path script = dir.write(
+        "loose.lua",
+        sim_procedure("matrix-lsq",
+                      "limits = {main_tolerance_percent = 3, transverse_max_percent = 5}") +
+            body +
+            "local r = analyze()\nassert(r.verdict == 'pass' or run_mode == 'plan', r.verdict)\n");
+    const fs::path out = dir.path() / "run";
+    const auto r =
+        triaxcal_cli({"run", script.string(), "--yes", "--quiet", "--out", out.string()});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_EQ(read_json(out / "results.json")["verdict"], "pass");
+}
