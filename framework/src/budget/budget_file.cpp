@@ -214,6 +214,7 @@ budget_file load_budget(const std::string& file) {
                 const std::string id = kv.first.Scalar();
                 const yc::field f{kv.first, kv.second, yc::child_path("methods", id)};
                 read_method(c, f, out.methods[id], dir);
+                out.method_where[id] = c.where(kv.first);
             }
         }
     }

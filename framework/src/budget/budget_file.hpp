@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "triaxcal/error.hpp"
 #include "triaxcal/geometry.hpp"
 #include "triaxcal/uncertainty.hpp"
 
@@ -74,6 +75,7 @@ struct budget_file {
     double coverage_probability = 0.9545;
     std::optional<double> coverage_factor;   ///< a fixed k instead of the t-distribution
     std::map<std::string, method_budget> methods;
+    std::map<std::string, source_location> method_where;   ///< of each method's key
     /// The budget for `method`, or analysis_error naming the methods the file has.
     const method_budget& for_method(const std::string& method) const;
 };

@@ -152,12 +152,15 @@ int validate(const std::vector<std::string>& args, std::ostream& out, std::ostre
         }
         if (fmt.rfind("triaxcal-budget/", 0) == 0) {
             const auto b = budget::load_budget(file);
+            std::vector<diagnostic> unknown;
             for (const auto& [id, m] : b.methods)
                 if (!plugins.find(id, "method")) {
                     const std::string s = plugins.suggest(id, "method");
-                    throw error(file + ": methods." + id + ": no method plugin \"" + id + "\"" +
-                                (s.empty() ? std::string() : "; did you mean \"" + s + "\"?"));
+                    unknown.push_back({b.method_where.at(id), "methods." + id,
+                                       "no method plugin \"" + id + "\"" +
+                                           (s.empty() ? std::string() : "; did you mean \"" + s + "\"?")});
                 }
+            if (!unknown.empty()) throw validation_error(unknown);
             out << file << ": valid budget" << (b.name.empty() ? "" : " \"" + b.name + "\"") << " for";
             for (const auto& [id, m] : b.methods) out << ' ' << id;
             out << '\n';
