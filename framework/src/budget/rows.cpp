@@ -15,23 +15,11 @@ namespace u = uncertainty;
 
 namespace {
 
-/// Central-difference step: truncation ~h²·S''' and rounding ~ε/h are both ≲ 1e-10 relative.
-constexpr double step_rad = 1e-5;
-constexpr double rad_to_deg = 180.0 / std::numbers::pi;
 const char* const axis_name = "xyz";
 
 double dof_or_infinite(double dof) { return dof > 0 ? dof : u::infinite_dof; }
 double stored_dof(double dof) { return std::isfinite(dof) ? dof : 0.0; }
 
-
-parameter_gradient flatten(const point_estimate& e) {
-    parameter_gradient g{};
-    for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) g[static_cast<std::size_t>(3 * i + j)] = e.sensitivity[i][j];
-        g[static_cast<std::size_t>(9 + i)] = e.offset[static_cast<std::size_t>(i)];
-    }
-    return g;
-}
 
 /// The coefficient of one quantity over the positions, by how the positions share the error.
 double combine(const std::vector<double>& c, angle_correlation how) {
@@ -73,47 +61,10 @@ double schur_part(const double a[3][3], const double b[3]) {
 
 }  // namespace
 
-mounting perturbed_mounting(const mounting& m, angle_kind kind, double delta_rad) {
-    if (kind == angle_kind::alpha || kind == angle_kind::theta) {
-        if (m.fixture != fixture_kind::clamp) return m;
-        const double d = delta_rad * rad_to_deg;
-        mounting p = kind == angle_kind::alpha ? clamp_mounting(m.theta_deg, m.alpha_deg + d)
-                                               : clamp_mounting(m.theta_deg + d, m.alpha_deg);
-        p.label = m.label;
-        return p;
-    }
-    vec3 angles{0, 0, 0};
-    angles[static_cast<std::size_t>(static_cast<int>(kind) - static_cast<int>(angle_kind::about_x))] = delta_rad;
-    return rotated(m, angles);
-}
-
-std::vector<parameter_gradient> angle_jacobians(const point_data& data,
-                                                const estimator_function& estimate,
-                                                const point_estimate& e0,
-                                                const std::vector<int>& position, int positions,
-                                                angle_kind kind) {
-    std::vector<parameter_gradient> out(static_cast<std::size_t>(positions));
-    std::vector<mounting> actual = data.mountings;
-    std::vector<record_amplitudes> synthetic;
-    point_estimate plus, minus;
-    for (int p = 0; p < positions; ++p) {
-        for (int side = 0; side < 2; ++side) {
-            const double delta = side == 0 ? step_rad : -step_rad;
-            for (std::size_t k = 0; k < actual.size(); ++k)
-                actual[k] = position[k] == p ? perturbed_mounting(data.mountings[k], kind, delta)
-                                             : data.mountings[k];
-            synthesize(data, e0, actual, synthetic);
-            estimate(data, synthetic, data.mountings, side == 0 ? plus : minus);
-        }
-        const parameter_gradient a = flatten(plus), b = flatten(minus);
-        for (std::size_t n = 0; n < 12; ++n)
-            out[static_cast<std::size_t>(p)][n] = (a[n] - b[n]) / (2 * step_rad);
-    }
-    return out;
-}
-
 row_builder::row_builder(const point_estimate& e0, const calibration_point& point)
-    : e0_(e0), point_(point), covariance_(point.parameters.size() * point.parameters.size(), 0.0) {}
+    : e0_(e0), point_(point), covariance_(point.parameters.size() * point.parameters.size(), 0.0) {
+    for (const std::string& name : point.parameters) slots_.push_back(parameter_slot(name));
+}
 
 int row_builder::parameter(const std::string& name) const {
     for (std::size_t i = 0; i < point_.parameters.size(); ++i)
@@ -172,11 +123,7 @@ bool row_builder::add_repeatability(const point_data& data, const estimator_func
     std::vector<parameter_gradient> v;
     for (const point_estimate& e : per_repeat) v.push_back(flatten(e));
     const parameter_gradient mean_all = flatten(e0_);
-    std::vector<int> index(np);
-    for (std::size_t a = 0; a < np; ++a) {
-        const std::string& name = point_.parameters[a];
-        index[a] = name[0] == 'q' ? 9 + (name[2] - 'x') : 3 * (name[2] - 'x') + (name[3] - 'x');
-    }
+    const std::vector<int>& index = slots_;
     for (std::size_t a = 0; a < np; ++a)
         for (std::size_t b = 0; b < np; ++b) {
             double mean_a = 0, mean_b = 0, s = 0;
@@ -214,51 +161,6 @@ void row_builder::add_declared(const relative_contribution& c, const std::string
         const double ui = standard[static_cast<std::size_t>(i)];
         add_covariance(g, ui * ui);
     }
-}
-
-std::vector<double> noise_covariance(const point_data& data, const estimator_function& estimate,
-                                     double& dof) {
-    // Each record's phasors and mean levels carry the white noise their own fit residual shows;
-    // the estimator is differentiated with respect to each (central differences) and the
-    // variances propagated: C = Σ g·gᵀ·σ² over every noisy component of every record.
-    std::vector<double> c(144, 0.0);
-    dof = u::infinite_dof;
-    std::vector<record_amplitudes> a = data.amplitudes;
-    point_estimate plus, minus;
-    const double omega = data.header.reference == reference_quantity::velocity
-                             ? 2 * std::numbers::pi * data.frequency_hz : 1.0;
-    auto propagate = [&](auto&& apply, double sigma, double scale) {
-        if (!(sigma > 0)) return;
-        const double h = 1e-6 * scale;
-        apply(h);
-        estimate(data, a, data.mountings, plus);
-        apply(-2 * h);
-        estimate(data, a, data.mountings, minus);
-        apply(h);
-        const parameter_gradient gp = flatten(plus), gm = flatten(minus);
-        parameter_gradient g{};
-        for (std::size_t n = 0; n < 12; ++n) g[n] = (gp[n] - gm[n]) / (2 * h);
-        for (std::size_t r = 0; r < 12; ++r)
-            for (std::size_t k = 0; k < 12; ++k) c[r * 12 + k] += g[r] * g[k] * sigma * sigma;
-    };
-    for (std::size_t k = 0; k < a.size(); ++k) {
-        record_amplitudes& r = a[k];
-        const double scale = std::max(std::abs(r.reference_accel), 1e-12);
-        const double sr = omega * phasor_sigma(r.reference_residual_rms, r.reference_samples);
-        propagate([&](double d) { r.reference_accel += complex(d, 0); }, sr, scale);
-        propagate([&](double d) { r.reference_accel += complex(0, d); }, sr, scale);
-        if (r.reference_samples > 3 && sr > 0) dof = std::min(dof, double(r.reference_samples - 3));
-        for (std::size_t i = 0; i < 3; ++i) {
-            const double sv = phasor_sigma(r.dut_residual_rms[i], r.dut_samples);
-            const double vs = std::max({std::abs(r.dut[i]), std::abs(r.dut_dc[i]), 1e-12});
-            propagate([&](double d) { r.dut[i] += complex(d, 0); }, sv, vs);
-            propagate([&](double d) { r.dut[i] += complex(0, d); }, sv, vs);
-            if (data.header.dc_response)
-                propagate([&](double d) { r.dut_dc[i] += d; }, mean_sigma(r.dut_residual_rms[i], r.dut_samples), vs);
-            if (r.dut_samples > 3 && sv > 0) dof = std::min(dof, double(r.dut_samples - 3));
-        }
-    }
-    return c;
 }
 
 bool row_builder::add_noise_rows(const point_data& data, const estimator_function& estimate,
@@ -311,12 +213,7 @@ bool row_builder::add_noise_rows(const point_data& data, const estimator_functio
         // The propagated noise covariance of the method's parameters.
         for (std::size_t a = 0; a < n; ++a)
             for (std::size_t b = 0; b < n; ++b) {
-                auto index = [&](std::size_t p) {
-                    const std::string& name = point_.parameters[p];
-                    return static_cast<std::size_t>(name[0] == 'q' ? 9 + (name[2] - 'x')
-                                                                   : 3 * (name[2] - 'x') + (name[3] - 'x'));
-                };
-                covariance_[a * n + b] += c[index(a) * 12 + index(b)];
+                covariance_[a * n + b] += c[static_cast<std::size_t>(slots_[a] * 12 + slots_[b])];
             }
     }
     if (with_offset) rows_.push_back(offset_row);
@@ -359,11 +256,7 @@ void row_builder::add_angle(const std::string& source, const angle_tolerance& t,
     const std::size_t n = point_.parameters.size();
     auto gradient = [&](const parameter_gradient& g) {
         std::vector<double> out(n, 0.0);
-        for (std::size_t a = 0; a < n; ++a) {
-            const std::string& name = point_.parameters[a];
-            const int index = name[0] == 'q' ? 9 + (name[2] - 'x') : 3 * (name[2] - 'x') + (name[3] - 'x');
-            out[a] = g[static_cast<std::size_t>(index)];
-        }
+        for (std::size_t a = 0; a < n; ++a) out[a] = g[static_cast<std::size_t>(slots_[a])];
         return out;
     };
     for (const auto& quantity : jacobians) {

@@ -7,33 +7,13 @@
 #include <string>
 #include <vector>
 
+#include "budget/derivatives.hpp"
 #include "budget/point_budget.hpp"
 
 namespace triaxcal::budget {
 
 /// A mounting-angle quantity: the clamp's α or θ (clamp mountings only), or a small rotation
 /// about a DUT axis (any mounting, as geometry's rotated()).
-enum class angle_kind { alpha, theta, about_x, about_y, about_z };
-
-/// `m` with the angle `kind` changed by `delta_rad` (a non-clamp mounting is unchanged by α, θ).
-mounting perturbed_mounting(const mounting& m, angle_kind kind, double delta_rad);
-
-/// ∂(S, q)/∂angle per clamp position, per radian: 9 entries of S (3i + j) then q (9 + i).
-using parameter_gradient = std::array<double, 12>;
-
-/// Differentiate the estimator with respect to the angle of each clamp position, by central
-/// differences on amplitudes synthesised at the perturbed mountings from the estimate e0.
-std::vector<parameter_gradient> angle_jacobians(const point_data& data,
-                                                const estimator_function& estimate,
-                                                const point_estimate& e0,
-                                                const std::vector<int>& position, int positions,
-                                                angle_kind kind);
-
-/// Covariance (12×12 over S then q) of the estimate due to each record's own noise, and the
-/// degrees of freedom of the noise figures (samples − 3 of the fits).
-std::vector<double> noise_covariance(const point_data& data, const estimator_function& estimate,
-                                     double& dof);
-
 class row_builder {
 public:
     row_builder(const point_estimate& e0, const calibration_point& point);
@@ -70,6 +50,7 @@ private:
     std::array<std::array<std::vector<std::pair<double, double>>, 3>, 3> transverse_{};
     std::vector<double> covariance_;   ///< n×n over point_.parameters
     std::vector<std::string> notes_;
+    std::vector<int> slots_;           ///< parameter_slot of each of point_.parameters
 };
 
 }  // namespace triaxcal::budget

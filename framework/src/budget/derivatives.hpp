@@ -1,0 +1,43 @@
+#pragma once
+/// Differentiating a method's estimator (internal to budget/): the angle sensitivity
+/// coefficients on amplitudes synthesised at perturbed mountings, and the propagation of the
+/// records' own noise, both by central differences through method::estimate.
+#include <array>
+#include <string>
+#include <vector>
+
+#include "budget/point_budget.hpp"
+
+namespace triaxcal::budget {
+
+/// A mounting-angle quantity: the clamp's α or θ (clamp mountings only), or a small rotation
+/// about a DUT axis (any mounting, as geometry's rotated()).
+enum class angle_kind { alpha, theta, about_x, about_y, about_z };
+
+/// `m` with the angle `kind` changed by `delta_rad` (a non-clamp mounting is unchanged by α, θ).
+mounting perturbed_mounting(const mounting& m, angle_kind kind, double delta_rad);
+
+/// A value or derivative of every parameter an estimator can give: the 9 entries of S (slot
+/// 3i + j) then q (slot 9 + i).
+using parameter_gradient = std::array<double, 12>;
+
+/// The slot of a calibration_point parameter name ("S_xy" → 1, "q_z" → 11).
+int parameter_slot(const std::string& name);
+
+/// S and q of an estimate in their slots.
+parameter_gradient flatten(const point_estimate& e);
+
+/// ∂(S, q)/∂angle per position, per radian, by central differences (h = 1e-5 rad) on amplitudes
+/// synthesised from the estimate e0 at the perturbed mountings.
+std::vector<parameter_gradient> angle_jacobians(const point_data& data,
+                                                const estimator_function& estimate,
+                                                const point_estimate& e0,
+                                                const std::vector<int>& position, int positions,
+                                                angle_kind kind);
+
+/// Covariance (12×12 over the slots) of the estimate due to each record's own noise, and the
+/// degrees of freedom of the noise figures (samples − 3 of the fits).
+std::vector<double> noise_covariance(const point_data& data, const estimator_function& estimate,
+                                     double& dof);
+
+}  // namespace triaxcal::budget
