@@ -70,6 +70,15 @@ std::optional<double> read_divisor(yc::checker& c, const yc::field& f) {
     return c.number(f, yc::positive());
 }
 
+/// `distribution` (kept when absent) and `divisor` (the distribution's own when absent).
+void read_shape(yc::checker& c, const yc::map_view& m, u::distribution& shape, double& divisor) {
+    if (auto d = m.get("distribution"))
+        if (auto v = c.choice(*d, distribution_names)) shape = to_distribution(*v);
+    divisor = default_divisor(shape);
+    if (auto d = m.get("divisor"))
+        if (auto v = read_divisor(c, *d)) divisor = *v;
+}
+
 /// A number, or a map {x:, y:, z:} of numbers, in percent: returned as fractions per axis.
 std::optional<std::array<double, 3>> read_per_axis_percent(yc::checker& c, const yc::field& f) {
     if (f.value.IsMap()) {
@@ -103,11 +112,7 @@ std::optional<relative_contribution> read_relative(yc::checker& c, const yc::fie
     if (needs_source)
         if (auto s = m.require("source"))
             if (auto v = c.string(*s)) r.source = *v;
-    if (auto d = m.get("distribution"))
-        if (auto v = c.choice(*d, distribution_names)) r.shape = to_distribution(*v);
-    r.divisor = default_divisor(r.shape);
-    if (auto d = m.get("divisor"))
-        if (auto v = read_divisor(c, *d)) r.divisor = *v;
+    read_shape(c, m, r.shape, r.divisor);
     if (auto t = m.get("temperature_coefficient_percent_per_c"))
         if (auto v = c.number(*t, yc::non_negative())) r.temperature_coefficient = *v / 100.0;
     if (auto t = m.get("reference_temperature_c"))
@@ -128,11 +133,7 @@ std::optional<angle_tolerance> read_angle(yc::checker& c, const yc::field& f) {
     angle_tolerance a;
     if (auto v = m.require("tolerance_deg"))
         if (auto n = c.number(*v, yc::between(0, 90))) a.tolerance_deg = *n;
-    if (auto d = m.get("distribution"))
-        if (auto v = c.choice(*d, distribution_names)) a.shape = to_distribution(*v);
-    a.divisor = default_divisor(a.shape);
-    if (auto d = m.get("divisor"))
-        if (auto v = read_divisor(c, *d)) a.divisor = *v;
+    read_shape(c, m, a.shape, a.divisor);
     if (auto d = m.get("between_mountings"))
         if (auto v = c.choice(*d, {"independent", "common", "bound"}))
             a.between_mountings = *v == "common" ? angle_correlation::common
