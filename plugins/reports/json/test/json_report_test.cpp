@@ -188,3 +188,46 @@ TEST(json_report, covariance_not_matching_the_parameters_is_refused) {
     EXPECT_FALSE(fs::exists(out / "results.json"));
     fs::remove_all(out);
 }
+
+// The uncertainty block as docs/results-format.md gives it: fractions as computed (bit for bit),
+// infinite degrees of freedom as "inf", undetermined transverse entries as null, a covariance
+// over the point's parameters, the Monte Carlo check, and the environment summary.
+TEST(json_report, uncertainty_and_environment_are_written_as_documented) {
+    const fs::path out = fresh_output_dir();
+    calibration_result r = sample_result();
+    point_uncertainty u;
+    u.coverage_probability = 0.9545;
+    u.main[0] = axis_uncertainty{0.0012345678901234567, 0, 2.0000000000000004, 0.0024691357802469134};
+    u.main[1] = axis_uncertainty{0.003, 12.5, 2.2, 0.0066};
+    budget_row row{"mounting misalignment", "model", "rectangular", 1.7320508075688772, 0,
+                   "tolerance ±0.05°", {}};
+    row.axes[0] = budget_entry{-0.7002075382097097, 0.00061};
+    u.budget = {row};
+    u.transverse[0][1] = entry_uncertainty{0.0007, 23.7, 2.1, 0.00147};
+    u.covariance = {1e-10, 2e-12, 2e-12, 3e-11};
+    u.monte_carlo_trials = 120000;
+    u.monte_carlo[0] = monte_carlo_check{0.00123, 0.99, 1.01, 5e-5, 1e-5, 2e-5, true};
+    r.points[0].uncertainty = u;
+    r.points[0].temperature_c = observed_range{23.04, 23.0, 23.07};
+    const json j = write_and_read(sample_run(out), r, 2);
+    const json& ju = j["points"][0]["uncertainty"];
+    EXPECT_EQ(ju["main"]["x"]["relative_standard"].get<double>(), 0.0012345678901234567);
+    EXPECT_EQ(ju["main"]["x"]["effective_dof"], "inf");
+    EXPECT_EQ(ju["main"]["y"]["effective_dof"].get<double>(), 12.5);
+    EXPECT_TRUE(ju["main"]["z"].is_null());
+    EXPECT_EQ(ju["budget"][0]["source"], "mounting misalignment");
+    EXPECT_EQ(ju["budget"][0]["axes"]["x"]["sensitivity_coefficient"].get<double>(), -0.7002075382097097);
+    EXPECT_FALSE(ju["budget"][0]["axes"].contains("y"));
+    EXPECT_TRUE(ju["transverse"][0][0].is_null());
+    EXPECT_EQ(ju["transverse"][0][1]["expanded"].get<double>(), 0.00147);
+    ASSERT_EQ(ju["covariance"].size(), 2u);
+    EXPECT_EQ(ju["covariance"][1][0].get<double>(), 2e-12);
+    EXPECT_EQ(ju["monte_carlo"]["trials"].get<double>(), 120000);
+    EXPECT_TRUE(ju["monte_carlo"]["x"]["passed"].get<bool>());
+    EXPECT_EQ(ju["monte_carlo"]["x"]["interval"][1].get<double>(), 1.01);
+    const json& env = j["points"][0]["environment"];
+    EXPECT_EQ(env["temperature_c"]["max"].get<double>(), 23.07);
+    EXPECT_TRUE(env["humidity_percent"].is_null());
+    EXPECT_TRUE(j["points"][1]["uncertainty"].is_null());
+    fs::remove_all(out);
+}
