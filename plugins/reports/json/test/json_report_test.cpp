@@ -150,7 +150,7 @@ TEST(json_report, round_trips_every_field_exactly) {
     EXPECT_EQ(keys, (std::vector<std::string>{"format", "method", "dut", "unit", "verdict", "notes",
                                               "run", "points"}));
     EXPECT_EQ(point_keys, (std::vector<std::string>{"frequency_hz", "sensitivity", "phase_deg",
-                                                    "offset", "fit", "parameters", "covariance"}));
+                                                    "offset", "fit", "parameters", "covariance", "uncertainty", "environment"}));
     fs::remove_all(out);
 }
 
