@@ -12,14 +12,15 @@ namespace {
 
 using object_ptr = std::shared_ptr<void>;
 
-/// Pushes "file:line: " of the innermost Lua function on the call stack: the calling line, as
-/// luaL_where(L, 1) gives it, or, when the callback was called from C (pcall, table.sort, …),
-/// the line of the Lua code that called that.
+/// Pushes "file:line: " of the innermost script function on the call stack: the calling line,
+/// as luaL_where(L, 1) gives it, or, when the callback was called from C (pcall, table.sort, …)
+/// or from the host's trusted Lua code, the line of the script code that called that.
 void push_where(lua_State* L) {
+    const state::runtime& rt = owner(L).rt();
     lua_Debug ar;
     for (int level = 1; lua_getstack(L, level, &ar) != 0; ++level) {
         lua_getinfo(L, "Sl", &ar);
-        if (ar.currentline > 0) {
+        if (ar.currentline > 0 && !rt.is_trusted(ar.source)) {
             lua_pushfstring(L, "%s:%d: ", ar.short_src, ar.currentline);
             return;
         }

@@ -171,18 +171,16 @@ source_location procedure_api::where(const arguments& a) const {
     return {script, 0, 0};
 }
 
-void procedure_api::require_declared(const char* function) const {
+void procedure_api::require_declared(const char* function, const source_location& at) const {
     if (!declared_)
-        throw validation_error({{{request_.script.string(), 0, 0},
-                                 function,
-                                 std::string("call procedure{...} first")}});
+        throw validation_error({{at, function, std::string("call procedure{...} first")}});
 }
 
-procedure_api::dut_state& procedure_api::current(const char* function) {
-    require_declared(function);
+procedure_api::dut_state& procedure_api::current(const char* function, const source_location& at) {
+    require_declared(function, at);
     if (!current_)
         throw validation_error(
-            {{declared_at_, function,
+            {{at, function,
               "this procedure calibrates a batch of " + std::to_string(duts_.size()) +
                   " DUTs: call use_dut(i) first"}});
     return *current_;
@@ -275,7 +273,7 @@ std::vector<value> procedure_api::declare(const arguments& a) {
 
 std::vector<value> procedure_api::use_dut(const arguments& a) {
     const source_location at = where(a);
-    require_declared("use_dut");
+    require_declared("use_dut", at);
     if (!a.main_thread())
         refuse_call(at, "use_dut", "must be called from the script itself, not a coroutine");
     const std::int64_t i = a.integer(1);
@@ -401,7 +399,7 @@ calibration_result procedure_api::analyse(dut_state& d, const std::string& metho
 
 std::vector<value> procedure_api::analyze(const arguments& a) {
     const source_location at = where(a);
-    dut_state& d = current("analyze");
+    dut_state& d = current("analyze", at);
     const std::string method = a.is_nil(1) ? meta_.method : a.string(1);
     const calibration_result r = analyse(d, method, at);
     return {result_table(d.plan ? nullptr : &r, method, d.dut->id, d.dut->nominal_sensitivity)};
@@ -409,7 +407,7 @@ std::vector<value> procedure_api::analyze(const arguments& a) {
 
 std::vector<value> procedure_api::report(const arguments& a) {
     const source_location at = where(a);
-    require_declared("report");
+    require_declared("report", at);
     procedure::procedure p;
     YAML::Node spec(YAML::NodeType::Map);
     spec["format"] = to_yaml(a.get(1));
@@ -439,7 +437,7 @@ std::vector<value> procedure_api::report(const arguments& a) {
 
 std::vector<value> procedure_api::set_limits(const arguments& a) {
     const source_location at = where(a);
-    require_declared("limits");
+    require_declared("limits", at);
     procedure::limits_spec l;
     std::vector<diagnostic> diags;
     yaml_check::checker c(request_.script.string(), diags);

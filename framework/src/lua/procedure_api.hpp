@@ -96,8 +96,8 @@ private:
 
     /// The script line a call came from: the innermost frame outside the procedure library.
     source_location where(const arguments& a) const;
-    void require_declared(const char* function) const;
-    dut_state& current(const char* function);
+    void require_declared(const char* function, const source_location& at) const;
+    dut_state& current(const char* function, const source_location& at);
     /// current(), refusing a bench step once the DUT's records were analysed.
     dut_state& stepping(const char* function, const source_location& at);
     void begin_dut(std::size_t index, const source_location& at);

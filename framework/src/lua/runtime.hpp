@@ -8,6 +8,7 @@
 #include <list>
 #include <lua.hpp>
 #include <string>
+#include <vector>
 
 #include "lua/state.hpp"
 
@@ -42,6 +43,14 @@ struct state::runtime {
     std::function<bool(const std::exception_ptr&)> is_fatal;
     bool fatal = false;
     std::list<callback_entry> callbacks;  ///< stable addresses, referenced as light userdata
+    /// Chunk names ("@file") of trusted host code (run_trusted): errors are never located there,
+    /// but at the script line that called it.
+    std::vector<std::string> trusted_chunks;
+    bool is_trusted(const char* source) const {
+        for (const auto& c : trusted_chunks)
+            if (c == source) return true;
+        return false;
+    }
 };
 
 /// The state a lua_State (or one of its coroutines) belongs to.

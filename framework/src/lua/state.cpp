@@ -77,7 +77,7 @@ int message_handler(lua_State* L) {
     rt.error_line = 0;
     for (int level = 1; lua_getstack(L, level, &ar) != 0; ++level) {
         lua_getinfo(L, "Sl", &ar);
-        if (ar.currentline > 0) {
+        if (ar.currentline > 0 && !rt.is_trusted(ar.source)) {
             rt.error_source =
                 ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
             rt.error_short_src = ar.short_src;
@@ -151,6 +151,8 @@ value state::run(std::string_view text, const std::string& file) {
     return run_chunk(text, file, true);
 }
 value state::run_trusted(std::string_view text, const std::string& file) {
+    const std::string chunk = "@" + file;
+    if (!rt_->is_trusted(chunk.c_str())) rt_->trusted_chunks.push_back(chunk);
     return run_chunk(text, file, false);
 }
 

@@ -41,7 +41,7 @@ table_ptr mounting_table(const mounting& m, std::size_t index) {
 }  // namespace
 
 procedure_api::dut_state& procedure_api::stepping(const char* function, const source_location& at) {
-    dut_state& d = current(function);
+    dut_state& d = current(function, at);
     if (d.analysed)
         throw validation_error({{at, function,
                                  "the records of DUT " + d.dut->id +
@@ -196,7 +196,7 @@ std::vector<value> procedure_api::ramp_down(const arguments& a) {
 
 std::vector<value> procedure_api::prompt(const arguments& a) {
     const source_location at = where(a);
-    dut_state& d = current("prompt");
+    dut_state& d = current("prompt", at);
     const std::string text = a.string(1);
     sequencer::step st = sequencer::prompt_step(text);
     st.where = at;
