@@ -19,6 +19,8 @@ function(triaxcal_install_driver target export_name header_dir)
 endfunction()
 
 add_subdirectory(uri)
+add_subdirectory(support)
 add_subdirectory(modbus)
 add_subdirectory(scpi)
 add_subdirectory(serial)
+add_subdirectory(benchsim)
