@@ -9,3 +9,4 @@ foreach(src ${bench_sources})
 endforeach()
 target_link_libraries(bench_drivers PRIVATE triaxcal_modbus triaxcal_serial)
 target_link_libraries(bench_budget PRIVATE triaxcal_matrix_lsq_core)
+add_dependencies(bench_steps triaxcal_runtime)  # runs procedures: host and plugins

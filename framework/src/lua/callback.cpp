@@ -81,6 +81,8 @@ table read_table(lua_State* L, int index, const std::string& path, int depth) {
     if (!lua_checkstack(L, 3)) throw error(path + ": stack overflow reading the table");
     table t;
     const lua_Unsigned n = lua_rawlen(L, index);
+    t.items.reserve(n);
+    t.fields.reserve(8);
     for (lua_Unsigned i = 1; i <= n; ++i) {
         lua_rawgeti(L, index, static_cast<lua_Integer>(i));
         if (lua_isnil(L, -1)) {
@@ -269,18 +271,18 @@ table_ptr arguments::table(int index) const {
     return make_table(read_table(L_, lua_absindex(L_, index), std::string(function_), 1));
 }
 
-std::vector<frame> arguments::lua_frames(int depth) const {
-    std::vector<frame> out;
+frame arguments::caller_in(const std::string& file) const {
     lua_Debug ar;
-    for (int level = 1; static_cast<int>(out.size()) < depth && lua_getstack(L_, level, &ar) != 0;
-         ++level) {
+    frame innermost;
+    for (int level = 1; lua_getstack(L_, level, &ar) != 0; ++level) {
         lua_getinfo(L_, "Sl", &ar);
         if (ar.currentline <= 0) continue;
         const char* source =
             ar.source[0] == '@' || ar.source[0] == '=' ? ar.source + 1 : ar.short_src;
-        out.push_back({source, ar.currentline});
+        if (file == source) return {file, ar.currentline};
+        if (innermost.line == 0) innermost = {source, ar.currentline};
     }
-    return out;
+    return innermost;
 }
 
 bool arguments::main_thread() const {

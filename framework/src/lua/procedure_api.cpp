@@ -70,7 +70,10 @@ std::string text_of(const value& v) {
 }  // namespace
 
 procedure_api::procedure_api(registry::plugin_registry& plugins, const procedure_request& request)
-    : plugins_(plugins), request_(request), box_(options_for(request, [](const std::string&) {})) {
+    : plugins_(plugins),
+      request_(request),
+      script_(request.script.string()),
+      box_(options_for(request, [](const std::string&) {})) {
     register_api();
 }
 
@@ -78,6 +81,7 @@ procedure_api::procedure_api(registry::plugin_registry& plugins, const procedure
                              sequencer::run_context& ctx, const sequencer::run_settings& settings)
     : plugins_(plugins),
       request_(request),
+      script_(request.script.string()),
       live_(&ctx),
       settings_(settings),
       box_(options_for(request, [&ctx](const std::string& line) { ctx.out() << line << '\n'; })) {
@@ -163,12 +167,9 @@ sequencer::live_session* procedure_api::current_session() {
 }
 
 source_location procedure_api::where(const arguments& a) const {
-    const auto frames = a.lua_frames();
-    const std::string script = request_.script.string();
-    for (const frame& f : frames)
-        if (f.file == script) return {f.file, f.line, 0};
-    if (!frames.empty()) return {frames.front().file, frames.front().line, 0};
-    return {script, 0, 0};
+    frame f = a.caller_in(script_);
+    if (f.line == 0) return {script_, 0, 0};
+    return {std::move(f.file), f.line, 0};
 }
 
 void procedure_api::require_declared(const char* function, const source_location& at) const {
@@ -342,7 +343,7 @@ void procedure_api::end_dut() {
         d.live->close();
         outcomes_.push_back({d.dut->id, d.out_dir, d.live->records(), d.result});
     } else {
-        plans_.push_back({*d.dut, d.plan->steps(), d.mountings.size()});
+        plans_.push_back({*d.dut, d.plan->take_steps(), d.mountings.size()});
     }
     current_.reset();
 }

@@ -70,6 +70,7 @@ public:
     const std::vector<dut_description>& batch() const { return duts_; }
     /// Plan mode: the steps of each DUT (in order) and the clipping notes.
     const std::vector<dut_plan>& plans() const { return plans_; }
+    std::vector<dut_plan> take_plans() { return std::move(plans_); }
     const std::vector<std::string>& notes() const { return all_notes_; }
     const std::vector<std::string>& warnings() const { return warnings_; }
     /// Bench mode: each DUT's outcome, in order.
@@ -109,6 +110,7 @@ private:
 
     registry::plugin_registry& plugins_;
     procedure_request request_;
+    std::string script_;  ///< the script's chunk name
     sequencer::run_context* live_ = nullptr;
     sequencer::run_settings settings_;
     sandbox box_;

@@ -42,7 +42,7 @@ fs::path default_library_directory() {
 procedure_plan plan_procedure(registry::plugin_registry& plugins, const procedure_request& r) {
     procedure_api api(plugins, r);
     api.run();
-    return {api.meta(), api.bench(), api.plans(), api.notes(), api.warnings()};
+    return {api.meta(), api.bench(), api.take_plans(), api.notes(), api.warnings()};
 }
 
 namespace {

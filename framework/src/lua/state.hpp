@@ -108,9 +108,10 @@ public:
     /// or such tables (nested at most 16 deep). Anything else throws a triaxcal::error naming
     /// the offending key as `function.key.key`.
     table_ptr table(int index) const;
-    /// The Lua functions on the call stack, innermost (the caller of this callback) first; at
-    /// most `depth` of them. Frames without a line (C functions) are skipped.
-    std::vector<frame> lua_frames(int depth = 16) const;
+    /// The innermost Lua function on the call stack whose chunk is `file`, else the innermost
+    /// Lua function at all (line 0 when there is none): where a host says a call came from.
+    /// Allocates only the result.
+    frame caller_in(const std::string& file) const;
     /// True when the callback was called from the script's main thread, not a coroutine.
     bool main_thread() const;
     /// The object of a handle of `type`, or an error if argument `index` is anything else.

@@ -19,6 +19,7 @@ bool same_point(const procedure::excitation_point& a, const procedure::excitatio
 
 table_ptr point_table(const procedure::excitation_point& pt) {
     table t;
+    t.fields.reserve(5);
     t.set("frequency_hz", pt.frequency_hz);
     t.set("acceleration_mps2", pt.acceleration_mps2);
     t.set("requested_mps2", pt.requested_mps2);
@@ -90,9 +91,10 @@ std::vector<value> procedure_api::excite(const arguments& a) {
     const table_ptr t = a.table(1);
     static const std::vector<std::string> quantities = {"acceleration_mps2", "velocity_mps",
                                                         "displacement_m"};
-    call_args c(*t, "excite", at,
-                {"frequency_hz", "acceleration_mps2", "velocity_mps", "displacement_m",
-                 "settle_periods", "settle_s", "on_limit"});
+    static const std::vector<std::string> keys = {
+        "frequency_hz",   "acceleration_mps2", "velocity_mps", "displacement_m",
+        "settle_periods", "settle_s",          "on_limit"};
+    call_args c(*t, "excite", at, keys);
     const auto f = c.number("frequency_hz", yaml_check::positive(), true);
     std::vector<std::string> given;
     for (const auto& q : quantities)
@@ -123,7 +125,6 @@ std::vector<value> procedure_api::excite(const arguments& a) {
     pt.requested_mps2 = procedure::peak_acceleration(amplitude, *f);
     pt.acceleration_mps2 = pt.requested_mps2;
     pt.settle_s = std::max(settle_s, settle_periods / *f);
-    pt.where = at;
     if (const auto lc = procedure::check_limits(bench_.limits, *f, pt.requested_mps2);
         !lc.problem.empty()) {
         if (lc.clippable && clip) {
@@ -157,7 +158,8 @@ std::vector<value> procedure_api::acquire(const arguments& a) {
     if (!d.running || !d.session->exciting())
         throw validation_error({{at, "acquire", "excite{...} first: the table is at rest"}});
     const table_ptr t = a.table(1);
-    call_args c(*t, "acquire", at, {"periods", "seconds"});
+    static const std::vector<std::string> keys = {"periods", "seconds"};
+    call_args c(*t, "acquire", at, keys);
     const auto periods = c.number("periods", yaml_check::positive());
     const auto seconds = c.number("seconds", yaml_check::positive());
     if (!c.has("periods") && !c.has("seconds"))

@@ -32,6 +32,8 @@ public:
 
     /// The steps recorded, in order, and the excitation points they refer to.
     const plan& steps() const { return plan_; }
+    /// The same, moved out (the session records nothing more).
+    plan take_steps() { return std::move(plan_); }
 
 private:
     void record(const step& st);
