@@ -97,6 +97,10 @@ std::unique_ptr<registry::plugin_registry> mirror_registry(const temp_dir& dir) 
                          number("angle_tolerance_deg", "min: 0, max: 10", 0)));
     dir.write("plugins/instruments/operator-prompt/plugin.yaml",
               instrument("operator-prompt", "positioner"));
+    dir.write("plugins/instruments/sim-environment/plugin.yaml",
+              instrument("sim-environment", "environment",
+                         number("temperature_c", "min: -40, max: 80", 23) +
+                             number("drift_c_per_hour", "min: -20, max: 20", 0.5)));
     dir.write("plugins/reports/json/plugin.yaml", report("json"));
     dir.write(
         "plugins/reports/csv/plugin.yaml",
