@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 #include "triaxcal/modbus/words.hpp"
@@ -174,14 +175,15 @@ register_map load_register_map(const std::string& file, std::initializer_list<st
     return m;
 }
 
-std::vector<std::uint16_t> encode_value(const register_spec& r, word_order order, double value) {
+std::vector<std::uint16_t> encode_value(const register_spec& r, word_order order, double value,
+                                         rounding mode) {
     const double raw = value * r.scale;
     auto refuse = [&](const char* range) {
         throw error("register " + r.name + ": " + std::to_string(value) + " (raw " +
                     std::to_string(raw) + ") does not fit " + range);
     };
     if (!std::isfinite(raw)) refuse("a register");
-    const double n = std::round(raw);
+    const double n = mode == rounding::toward_zero ? std::trunc(raw) : std::round(raw);
     switch (r.type) {
         case value_type::u16:
             if (n < 0 || n > 65535) refuse("u16");
@@ -201,7 +203,10 @@ std::vector<std::uint16_t> encode_value(const register_spec& r, word_order order
         }
         case value_type::f32: {
             if (std::abs(raw) > std::numeric_limits<float>::max()) refuse("f32");
-            const auto p = to_registers(static_cast<float>(raw), order);
+            float f = static_cast<float>(raw);
+            if (mode == rounding::toward_zero && std::abs(static_cast<double>(f)) > std::abs(raw))
+                f = std::nextafter(f, 0.0f);
+            const auto p = to_registers(f, order);
             return {p[0], p[1]};
         }
         case value_type::ascii:
@@ -252,10 +257,31 @@ std::string read_text(client& c, const register_spec& r) {
     return s;
 }
 
-void write_value(client& c, const register_map& m, const register_spec& r, double value) {
+std::string read_identity(client& c, const register_map& m) {
+    std::string id = m.has("model") ? read_text(c, m.at("model")) : m.model;
+    if (m.has("serial")) {
+        const register_spec& r = m.at("serial");
+        id += ", serial " + (r.type == value_type::ascii ? read_text(c, r)
+                                                         : std::to_string(std::llround(read_value(c, m, r))));
+    }
+    if (m.has("firmware")) {
+        const register_spec& r = m.at("firmware");
+        if (r.type == value_type::ascii) {
+            id += ", firmware " + read_text(c, r);
+        } else {
+            char buf[32];
+            std::snprintf(buf, sizeof buf, "%g", read_value(c, m, r));
+            id += std::string(", firmware ") + buf;
+        }
+    }
+    return id;
+}
+
+void write_value(client& c, const register_map& m, const register_spec& r, double value,
+                 rounding mode) {
     if (r.table != register_table::holding)
         throw error(m.file + ": register " + r.name + " is an input register: it cannot be written");
-    const auto regs = encode_value(r, m.words, value);
+    const auto regs = encode_value(r, m.words, value, mode);
     if (regs.size() == 1) {
         c.write_register(r.address, regs[0]);
     } else {

@@ -27,7 +27,7 @@ struct register_spec {
     int words = 1;     ///< registers spanned (derived from the type; ascii: given)
 };
 
-struct register_map {
+struct TRIAXCAL_API register_map {
     std::string file;   ///< where it was read from, for messages
     std::string model;  ///< the device it describes
     word_order words = word_order::big;
@@ -55,16 +55,24 @@ TRIAXCAL_API register_map load_register_map(const std::string& file,
 TRIAXCAL_API double read_value(client& c, const register_map& m, const register_spec& r);
 /// The text of an ascii register (trailing NULs and spaces dropped).
 TRIAXCAL_API std::string read_text(client& c, const register_spec& r);
-/// Writes physical `value` × scale to holding register(s) `r`, rounded for the integer types;
-/// throws triaxcal::error (before sending) if `r` is an input register or the value does not
-/// fit the type.
+/// How a value the register cannot hold exactly is rounded. `toward_zero` for a set point that
+/// was checked against a limit: the device never gets more than was checked.
+enum class rounding { nearest, toward_zero };
+
+/// Writes physical `value` × scale to holding register(s) `r`, rounded as `mode` says; throws
+/// triaxcal::error (before sending) if `r` is an input register or the value does not fit.
 TRIAXCAL_API void write_value(client& c, const register_map& m, const register_spec& r,
-                              double value);
+                              double value, rounding mode = rounding::nearest);
+
+/// "benchsim SC-100, serial 100231, firmware 1.03": the device's identity from the map's
+/// optional registers `model` (ascii), `serial` and `firmware` (those it has).
+TRIAXCAL_API std::string read_identity(client& c, const register_map& m);
 
 /// The raw registers holding `value` (physical) in `r`, for a server or emulator laying out
 /// the same map; throws triaxcal::error if it does not fit.
 TRIAXCAL_API std::vector<std::uint16_t> encode_value(const register_spec& r, word_order order,
-                                                     double value);
+                                                     double value,
+                                                     rounding mode = rounding::nearest);
 /// The physical value held by `regs` (r.words registers).
 TRIAXCAL_API double decode_value(const register_spec& r, word_order order,
                                  const std::vector<std::uint16_t>& regs);

@@ -4,11 +4,15 @@
 /// time. Header-only on purpose: plugin_directory() must be compiled into the calling plugin.
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <numbers>
+#include <sstream>
 #include <string>
 #include <thread>
 
 #include "triaxcal/error.hpp"
+#include "triaxcal/instrument.hpp"
 
 namespace triaxcal::drivers {
 
@@ -68,6 +72,41 @@ bool poll_until(std::chrono::milliseconds timeout, std::chrono::milliseconds int
 /// Seconds as a wall-clock duration for poll_until and the drivers' timeouts.
 inline std::chrono::milliseconds milliseconds(double seconds) {
     return std::chrono::milliseconds(static_cast<long long>(seconds * 1000.0 + 0.5));
+}
+
+/// "2 Hz at 1 m/s^2", for messages.
+inline std::string describe(const excitation& e) {
+    std::ostringstream o;
+    o << e.frequency_hz << " Hz at " << e.acceleration_mps2 << " m/s^2";
+    return o.str();
+}
+
+/// What an exciter's own interlock finds wrong with `e` against the bench limits (the reserved
+/// limit.* settings), or "" when it is within them: the frequency range, then the displacement
+/// amplitude A/ω² against half the stroke, the velocity A/ω, the acceleration A. A relative
+/// slack of 1e-9 lets through the points preflight clipped exactly to a limit.
+inline std::string limit_problem(const exciter_limits& l, const excitation& e) {
+    const double f = e.frequency_hz, a = e.acceleration_mps2, w = 2 * std::numbers::pi * f;
+    const double slack = 1 + 1e-9;
+    std::ostringstream o;
+    if (!(f > 0) || f < l.min_frequency_hz / slack || f > l.max_frequency_hz * slack)
+        o << "frequency outside [" << l.min_frequency_hz << ", " << l.max_frequency_hz
+          << "] Hz (limit.min/max_frequency_hz)";
+    else if (a / (w * w) > l.stroke_m / 2 * slack)
+        o << "displacement amplitude " << a / (w * w) << " m beyond half the stroke "
+          << l.stroke_m / 2 << " m (limit.stroke_m)";
+    else if (a / w > l.velocity_mps * slack)
+        o << "velocity " << a / w << " m/s beyond " << l.velocity_mps << " m/s (limit.velocity_mps)";
+    else if (a > l.acceleration_mps2 * slack)
+        o << "acceleration beyond " << l.acceleration_mps2 << " m/s^2 (limit.acceleration_mps2)";
+    return o.str();
+}
+
+/// The reserved limit.* settings of an exciter.
+inline exciter_limits limits_from(const parameter_map& s) {
+    return {s.number("limit.stroke_m"), s.number("limit.velocity_mps"),
+            s.number("limit.acceleration_mps2"), s.number("limit.min_frequency_hz"),
+            s.number("limit.max_frequency_hz")};
 }
 
 }  // namespace triaxcal::drivers

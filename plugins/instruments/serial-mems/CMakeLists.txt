@@ -1,0 +1,3 @@
+triaxcal_add_plugin(NAME serial-mems KIND instrument MANIFEST plugin.yaml
+  SOURCES serial_mems.cpp
+  LIBRARIES triaxcal_serial triaxcal_instrument_support)
