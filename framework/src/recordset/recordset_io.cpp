@@ -44,6 +44,44 @@ writer::writer(fs::path dir, record_set_header header, run_metadata run)
     write_index();
 }
 
+writer::writer(fs::path dir, record_set_header header, run_metadata run, existing_tag)
+    : dir_(std::move(dir)), header_(std::move(header)), run_(std::move(run)) {}
+
+std::unique_ptr<writer> writer::resume(const fs::path& dir, record_set_header header,
+                                       run_metadata run) {
+    const record_set existing = read(dir);
+    if (existing.header.dut_id != header.dut_id || existing.header.unit != header.unit ||
+        existing.header.reference != header.reference)
+        throw error((dir / "recordset.yaml").string() + ": holds records of DUT \"" +
+                    existing.header.dut_id + "\" (" + existing.header.unit + ") but the run is of \"" +
+                    header.dut_id + "\" (" + header.unit + "); resume with the same procedure, bench and DUT");
+    // The notes (as commanded) are provenance the reader does not keep: take them from the index.
+    const YAML::Node index = YAML::LoadFile((dir / "recordset.yaml").string());
+    std::unique_ptr<writer> w(new writer(dir, std::move(header), std::move(run), existing_tag{}));
+    for (std::size_t k = 0; k < existing.records.size(); ++k) {
+        entry e{existing.records[k], {}};
+        const YAML::Node x = index["records"][k]["excitation"];
+        if (x.IsMap()) {
+            e.note.acceleration_mps2 = x["acceleration_mps2"].as<double>(0.0);
+            e.note.clipped = x["clipped"].as<bool>(false);
+            e.note.bench_time_s = x["bench_time_s"].as<double>(0.0);
+        }
+        e.meta.t.clear();
+        e.meta.ref.clear();
+        e.meta.dut_t.clear();
+        for (auto& c : e.meta.dut) c.clear();
+        w->entries_.push_back(std::move(e));
+    }
+    w->write_index();
+    return w;
+}
+
+std::vector<record> writer::records() const {
+    std::vector<record> out;
+    for (const auto& e : entries_) out.push_back(e.meta);
+    return out;
+}
+
 void writer::append(record& r, const excitation_note& note) {
     char name[64];
     std::snprintf(name, sizeof name, "records/%04zu-m%d-f%g-r%d", entries_.size() + 1,
@@ -92,6 +130,7 @@ void writer::write_index() const {
     out << YAML::Key << "run" << YAML::Value << YAML::BeginMap;
     out << YAML::Key << "procedure" << YAML::Value << run_.procedure;
     out << YAML::Key << "bench" << YAML::Value << run_.bench;
+    if (!run_.dut.empty()) out << YAML::Key << "dut" << YAML::Value << run_.dut;
     out << YAML::Key << "method" << YAML::Value << run_.method;
     out << YAML::Key << "seed" << YAML::Value << run_.seed;
     out << YAML::Key << "started_utc" << YAML::Value << run_.started_utc;

@@ -4,6 +4,7 @@
 /// directory is a valid record set at every moment; `triaxcal analyze` reads it back.
 #include <filesystem>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,7 @@ struct run_metadata {
     std::string started_utc;
     std::string triaxcal_version;
     std::map<std::string, std::string> instruments;  ///< role → identity
+    std::string dut;            ///< the DUT file the run used (for --resume)
 };
 
 /// How one record was excited, as commanded (kept for audit and resume).
@@ -37,6 +39,14 @@ class writer {
 public:
     /// Creates `dir` (and dir/records) and writes an empty record set at once.
     writer(std::filesystem::path dir, record_set_header header, run_metadata run);
+    /// Continues the record set in `dir` (an interrupted run, `triaxcal run --resume`): its
+    /// records are kept as they are and new ones are appended after them. Throws
+    /// validation_error when it does not read back, and error when its DUT or reference differ
+    /// from `header` (the resumed run would mix two sensors or two references).
+    static std::unique_ptr<writer> resume(const std::filesystem::path& dir, record_set_header header,
+                                          run_metadata run);
+    /// The records already in the set (without samples), in order.
+    std::vector<record> records() const;
     /// Write the record's CSV file(s), then rewrite recordset.yaml (atomically, by rename) so
     /// the directory stays a valid record set. Fills r.file / r.dut_file.
     void append(record& r, const excitation_note& note);
@@ -44,6 +54,8 @@ public:
     const std::filesystem::path& dir() const { return dir_; }
 
 private:
+    struct existing_tag {};
+    writer(std::filesystem::path dir, record_set_header header, run_metadata run, existing_tag);
     struct entry {
         record meta;  ///< without samples
         excitation_note note;

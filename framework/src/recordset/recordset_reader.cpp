@@ -133,6 +133,7 @@ run_metadata read_metadata(const fs::path& dir) {
         if (run.IsMap()) {
             m.procedure = run["procedure"].as<std::string>("");
             m.bench = run["bench"].as<std::string>("");
+            m.dut = run["dut"].as<std::string>("");
             m.method = run["method"].as<std::string>("");
             m.seed = run["seed"].as<unsigned long long>(0);
             m.started_utc = run["started_utc"].as<std::string>("");

@@ -155,3 +155,38 @@ TEST(recordset, damaged_csv_names_file_and_line) {
     EXPECT_THROW(recordset::read_csv(dir / "b.csv", {"t_s", "ref", "x", "y", "z"}), error);
     fs::remove_all(dir);
 }
+
+// An interrupted run's record set is continued: the records already there are kept bit for bit
+// (their files untouched), new ones are numbered after them; a different DUT is refused.
+TEST(recordset, resume_keeps_the_records_and_appends_after_them) {
+    const fs::path dir = fresh_dir("resume");
+    record_set_header h;
+    h.dut_id = "DUT-1";
+    const recordset::run_metadata meta{"p.yaml", "b.yaml", "matrix-lsq", 7, "2026-12-13T00:00:00Z", "0.1.0", {}, "d.yaml"};
+    record a = make_record(true, 1), b = make_record(true, 2), c = make_record(true, 3);
+    a.temperature_c = 23.5;
+    {
+        recordset::writer w(dir, h, meta);
+        w.append(a, {0.2369, true, 67});
+        w.append(b, {1.0, false, 80});
+    }
+    const auto first_file = fs::last_write_time(dir / a.file);
+    auto w = recordset::writer::resume(dir, h, meta);
+    ASSERT_EQ(w->records().size(), 2u);
+    EXPECT_EQ(w->records()[1].file, b.file);
+    w->append(c, {1.0, false, 95});
+    EXPECT_EQ(c.file.substr(0, 13), "records/0003-");
+    const record_set back = recordset::read(dir);
+    ASSERT_EQ(back.records.size(), 3u);
+    EXPECT_EQ(back.records[0].dut[2], a.dut[2]);
+    EXPECT_EQ(back.records[0].temperature_c, 23.5);
+    EXPECT_EQ(back.records[2].ref, c.ref);
+    EXPECT_EQ(fs::last_write_time(dir / a.file), first_file);
+    EXPECT_EQ(recordset::read_metadata(dir).dut, "d.yaml");
+    // The excitation notes survive the rewrite of the index.
+    std::ifstream index(dir / "recordset.yaml");
+    const std::string text((std::istreambuf_iterator<char>(index)), {});
+    EXPECT_NE(text.find("acceleration_mps2: 0.2369"), std::string::npos) << text;
+    h.dut_id = "DUT-2";
+    EXPECT_THROW(recordset::writer::resume(dir, h, meta), error);
+}
