@@ -39,6 +39,12 @@ struct procedure_api::dut_state {
     std::optional<calibration_result> result;
 };
 
+/// Refuses an API call: a validation_error located at the script line `at`.
+[[noreturn]] inline void refuse_call(const source_location& at, const std::string& path,
+                                     const std::string& message) {
+    throw validation_error({{at, path, message}});
+}
+
 /// The read-only `bench` table: id, file, ramp_s, limits, instruments by role.
 table_ptr bench_table(const procedure::bench_description& b);
 /// The read-only `dut` table (and each entry of `batch`).
