@@ -1,0 +1,90 @@
+// A Lua procedure interrupted by SIGINT mid-run, in real time, in a real triaxcal process: the
+// same safe state as a YAML run (table ramped down, instruments closed in reverse, records
+// kept, exit code 3) — even though the script wraps every acquisition in pcall.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <thread>
+
+#include "lua_run_support.hpp"
+#include "recordset/recordset_io.hpp"
+
+extern char** environ;
+namespace fs = std::filesystem;
+using namespace triaxcal::it;
+
+TEST(lua_signal, sigint_mid_run_leaves_the_bench_safe_and_pcall_cannot_hold_it) {
+    scratch dir("sigint");
+    const std::string src = TRIAXCAL_SOURCE_DIR;
+    dir.write("bench.yaml",
+              "format: triaxcal-bench/1\n"
+              "id: lua-signal-bench\n"
+              "roles:\n"
+              "  exciter:\n"
+              "    plugin: sim-exciter\n"
+              "    limits: {stroke_m: 0.3, velocity_mps: 0.8, acceleration_mps2: 30, frequency_hz: "
+              "[0.1, 50]}\n"
+              "    ramp_s: 0.2\n"
+              "  reference: {plugin: sim-vibrometer}\n"
+              "  daq: {plugin: sim-daq, settings: {sample_rate_hz: 1000}}\n"
+              "  dut: {plugin: sim-dut}\n"
+              "  positioner: {plugin: sim-positioner}\n");
+    const fs::path script = dir.write(
+        "interrupted.lua",
+        "procedure{name = 'interrupted', method = 'tilted-clamp', bench = 'bench.yaml', dut = '" +
+            src +
+            "/examples/duts/mems-sim.yaml'}\n"
+            "mount{fixture = 'clamp', theta_deg = 35, alpha_deg = 45}\n"
+            "for _, f in ipairs{2, 3, 4, 5, 6} do\n"
+            "  excite{frequency_hz = f, acceleration_mps2 = 1, settle_s = 0.2}\n"
+            "  while not pcall(acquire, {seconds = 1}) do end\n"  // tries to outlast an abort
+            "end\n");
+    const fs::path out = dir.path() / "run";
+    std::vector<std::string> args{TRIAXCAL_EXE, "run",   script.string(), "--yes",
+                                  "--realtime", "--out", out.string()};
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    const std::string out_file = (dir.path() / "stdout.txt").string();
+    const std::string err_file = (dir.path() / "stderr.txt").string();
+    posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
+    posix_spawn_file_actions_addopen(&fa, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    posix_spawn_file_actions_addopen(&fa, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    pid_t pid = 0;
+    ASSERT_EQ(posix_spawn(&pid, TRIAXCAL_EXE, &fa, nullptr, argv.data(), environ), 0);
+    posix_spawn_file_actions_destroy(&fa);
+    // Signal once the first record is on disk: the next one needs ramps, settling and 1 s of
+    // acquisition, so the signal lands while the table moves.
+    const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+    while (read_text(out / "recordset.yaml").find("records/0001-") == std::string::npos &&
+           std::chrono::steady_clock::now() < give_up)
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    kill(pid, SIGINT);
+    int status = 0;
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (waitpid(pid, &status, WNOHANG) == 0) {
+        if (std::chrono::steady_clock::now() > deadline) {
+            kill(pid, SIGKILL);
+            waitpid(pid, &status, 0);
+            break;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    ASSERT_TRUE(WIFEXITED(status)) << "killed: the run did not end by itself";
+    const std::string err = read_text(err_file);
+    EXPECT_EQ(WEXITSTATUS(status), 3) << err;
+    EXPECT_NE(err.find("aborted: "), std::string::npos) << err;
+    EXPECT_NE(err.find("interrupted by signal"), std::string::npos) << err;
+    EXPECT_EQ(safe_state_problem(read_text(out / "journal.log")), "")
+        << read_text(out / "journal.log");
+    const auto records = triaxcal::recordset::read(out).records.size();
+    EXPECT_GE(records, 1u);
+    EXPECT_LT(records, 5u);
+}
