@@ -33,6 +33,8 @@ commands:
   run PROCEDURE [--bench FILE] [--dut FILE] [--out DIR] [--seed N] [--yes] [--realtime] [--quiet]
       [--monte-carlo]
       run a calibration procedure on the bench; writes the record set and the reports to DIR
+  run --resume DIR [--bench FILE] [--dut FILE] [--yes] [--realtime] [--quiet] [--monte-carlo]
+      finish an interrupted run: the acquisitions not in DIR's record set, then the analysis
   validate FILE [--bench FILE] [--dut FILE]
       check a procedure (with its bench and DUT), a bench or a DUT file; nothing moves
       (a Lua procedure, *.lua, is run in plan mode and its steps listed; run and validate of
@@ -100,17 +102,41 @@ int guarded(std::ostream& err, F&& f) {
 
 int run(const std::vector<std::string>& args, std::istream& in, std::ostream& out, std::ostream& err) {
     return guarded(err, [&] {
-        const arguments a = parse_arguments(args, with_lua_options({"bench", "dut", "out", "seed"}),
+        const arguments a = parse_arguments(args, with_lua_options({"bench", "dut", "out", "seed", "resume"}),
                                             {"yes", "realtime", "quiet", "monte-carlo"});
-        if (a.positional.size() != 1) throw error("run needs exactly one PROCEDURE file");
-        if (is_lua_procedure(a.positional[0])) return run_lua(a, in, out, err);
+        // --resume DIR: the procedure, bench, DUT and seed of the interrupted run, from its record
+        // set (--bench/--dut may replace a bench or DUT file that has moved or been repaired).
+        const std::string resume = a.option("resume");
+        recordset::run_metadata previous;
+        if (!resume.empty()) {
+            if (!a.option("out").empty() || !a.option("seed").empty())
+                throw error("--resume continues DIR with the run's own seed: no --out or --seed");
+            if (!fs::exists(fs::path(resume) / "recordset.yaml"))
+                throw error("--resume " + resume + ": no record set there");
+            previous = recordset::read_metadata(resume);
+            if (previous.procedure.empty())
+                throw error("--resume " + resume + ": the record set does not name its procedure");
+        }
+        if (resume.empty() && a.positional.size() != 1) throw error("run needs exactly one PROCEDURE file");
+        if (!resume.empty() && a.positional.size() > 1) throw error("run --resume DIR takes no other file");
+        const std::string procedure_file = resume.empty() ? a.positional[0] : previous.procedure;
+        if (!resume.empty() && !a.positional.empty() && a.positional[0] != procedure_file)
+            throw error("--resume " + resume + " was a run of " + procedure_file + ", not " + a.positional[0]);
+        if (is_lua_procedure(procedure_file)) {
+            if (!resume.empty()) throw error("--resume is for YAML procedures (a Lua script decides its steps as it runs)");
+            return run_lua(a, in, out, err);
+        }
         refuse_lua_options(a);
         registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
-        const sequencer::run_inputs inputs =
-            sequencer::load_run_inputs(plugins, a.positional[0], a.option("bench"), a.option("dut"));
+        const std::string bench = !a.option("bench").empty() ? a.option("bench") : previous.bench;
+        const std::string dut = !a.option("dut").empty() ? a.option("dut") : previous.dut;
+        const sequencer::run_inputs inputs = sequencer::load_run_inputs(plugins, procedure_file, bench, dut);
         sequencer::run_settings s;
-        s.out_dir = a.option("out").empty() ? sequencer::default_out_dir(inputs.dut.id) : fs::path(a.option("out"));
-        s.seed = std::stoull(a.option("seed", "1"));
+        s.resume = !resume.empty();
+        s.out_dir = s.resume ? fs::path(resume)
+                    : a.option("out").empty() ? sequencer::default_out_dir(inputs.dut.id)
+                                              : fs::path(a.option("out"));
+        s.seed = s.resume ? previous.seed : std::stoull(a.option("seed", "1"));
         s.console.assume_yes = a.flag("yes");
         s.console.realtime = a.flag("realtime");
         s.console.quiet = a.flag("quiet");

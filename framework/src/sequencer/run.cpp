@@ -68,6 +68,7 @@ run_inputs load_run_inputs(const registry::plugin_registry& plugins, const std::
     } else {
         try {
             in.dut = procedure::load_dut(dut_file);
+            in.dut_file = dut_file;
         } catch (const validation_error& e) {
             diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
         }
@@ -135,6 +136,8 @@ session_spec yaml_session_spec(const run_inputs& in, const run_settings& s) {
     spec.dut = &in.dut;
     spec.out_dir = s.out_dir;
     spec.seed = s.seed;
+    spec.dut_file = in.dut_file;
+    spec.resume = s.resume;
     return spec;
 }
 
@@ -187,9 +190,14 @@ run_outcome execute_run(registry::plugin_registry& plugins, const run_inputs& in
                         const run_settings& s, std::istream& operator_in, std::ostream& out,
                         std::ostream& err) {
     run_outcome outcome;
-    if (fs::exists(s.out_dir / "recordset.yaml")) {
+    if (!s.resume && fs::exists(s.out_dir / "recordset.yaml")) {
         outcome.code = exit_invalid;
         outcome.message = s.out_dir.string() + " already holds a record set; choose another --out";
+        return outcome;
+    }
+    if (s.resume && !fs::exists(s.out_dir / "recordset.yaml")) {
+        outcome.code = exit_invalid;
+        outcome.message = s.out_dir.string() + " holds no record set to resume";
         return outcome;
     }
     run_context ctx(s.console, operator_in, out, err);

@@ -21,6 +21,7 @@ struct run_inputs {
     dut_description dut;
     plan steps;
     std::vector<std::string> notes;   ///< clipping notes from the preflight
+    std::string dut_file;             ///< the DUT file loaded (override or the procedure's)
 };
 
 /// Load the procedure, the bench and the DUT (the overrides win over the procedure's own
@@ -34,6 +35,8 @@ struct run_settings {
     unsigned long long seed = 1;
     console_options console;
     bool monte_carlo = false;          ///< validate each point's uncertainty by Monte Carlo
+    /// Continue the interrupted run whose record set is in out_dir (docs/cli.md, --resume).
+    bool resume = false;
 };
 
 /// Exit codes, documented in docs/cli.md.

@@ -83,7 +83,8 @@ live_session::live_session(registry::plugin_registry& plugins, run_context& ctx,
     info_.started_utc = utc_now_iso();
     info_.triaxcal_version = TRIAXCAL_VERSION;
     each_report([&](report& r) { r.on_run_start(info_); });
-    journal_.write(0, "run " + spec_.procedure_file + " seed " + std::to_string(spec_.seed));
+    journal_.write(0, std::string(spec_.resume ? "resume " : "run ") + spec_.procedure_file + " seed " +
+                          std::to_string(spec_.seed));
 }
 
 live_session::~live_session() { close(); }
@@ -101,7 +102,16 @@ void live_session::each_report(F&& f) {
 
 void live_session::open() {
     const dut_description& dut = *spec_.dut;
-    bench_ = std::make_unique<bench_session>(plugins_, *spec_.bench, dut, spec_.seed, ctx_.host(),
+    // A resumed run's simulated streams start from a seed of their own (derived from the run's
+    // seed and the number of kept records), so its new records do not repeat the noise of the
+    // first ones; the record set keeps the run's seed.
+    unsigned long long bench_seed = spec_.seed;
+    if (spec_.resume) {
+        kept_ = recordset::read(spec_.out_dir);
+        kept_used_.assign(kept_.records.size(), false);
+        bench_seed = spec_.seed ^ (0x9E3779B97F4A7C15ull * (kept_.records.size() + 1));
+    }
+    bench_ = std::make_unique<bench_session>(plugins_, *spec_.bench, dut, bench_seed, ctx_.host(),
                                              journal_);
     bench_->open_all();
     header_.dut_id = dut.id;
@@ -113,8 +123,49 @@ void live_session::open() {
     header_.reference_unit = bench_->reference_unit();
     recordset::run_metadata meta{spec_.procedure_file, spec_.bench->file, spec_.method,
                                  spec_.seed,           info_.started_utc, TRIAXCAL_VERSION,
-                                 bench_->identities()};
-    records_ = std::make_unique<recordset::writer>(spec_.out_dir, header_, meta);
+                                 bench_->identities(), spec_.dut_file};
+    if (!spec_.resume) {
+        records_ = std::make_unique<recordset::writer>(spec_.out_dir, header_, meta);
+        return;
+    }
+    records_ = recordset::writer::resume(spec_.out_dir, header_, meta);
+    journal_.write(ctx_.host().now(), "resume: " + std::to_string(kept_.records.size()) +
+                                          " record(s) kept from the interrupted run; bench streams seeded " +
+                                          std::to_string(bench_seed));
+}
+
+const record* live_session::kept_record(const acquisition_request& a) {
+    for (std::size_t k = 0; k < kept_.records.size(); ++k) {
+        const record& r = kept_.records[k];
+        if (kept_used_[k] || r.mounting_index != a.mounting_index || r.repeat != a.repeat ||
+            std::abs(r.frequency_hz / a.point.frequency_hz - 1) > 1e-9)
+            continue;
+        kept_used_[k] = true;
+        return &r;
+    }
+    return nullptr;
+}
+
+void live_session::bring_bench_to(const acquisition_request& a) {
+    // A resumed run puts the bench where the interrupted one would have been: the deferred
+    // mounting (table at rest first), then the deferred excitation with its settle time.
+    bench_session& b = bench();
+    if (pending_mount_) {
+        if (b.exciting()) b.ramp_down();
+        b.mount(pending_mount_->m, pending_mount_->instruction);
+        running_.reset();
+        pending_mount_.reset();
+    }
+    if (pending_point_) {
+        const procedure::excitation_point pt = *pending_point_;
+        pending_point_.reset();
+        if (!(b.exciting() && running_ && same_point(*running_, pt))) {
+            b.excite({pt.frequency_hz, pt.acceleration_mps2, spec_.bench->ramp_s});
+            running_ = pt;
+        }
+        ctx_.host().wait(pt.settle_s);
+    }
+    (void)a;
 }
 
 void live_session::close() noexcept {
@@ -134,6 +185,12 @@ void live_session::begin(const step& st) {
 
 void live_session::mount(const step& st, const mounting& m, const std::string& instruction) {
     begin(st);
+    if (spec_.resume) {
+        pending_mount_ = deferred_mount{m, instruction};
+        pending_point_.reset();
+        ctx_.end_step(st);
+        return;
+    }
     bench().mount(m, instruction);
     running_.reset();
     ctx_.end_step(st);
@@ -141,6 +198,11 @@ void live_session::mount(const step& st, const mounting& m, const std::string& i
 
 void live_session::excite(const step& st, const procedure::excitation_point& pt) {
     begin(st);
+    if (spec_.resume) {
+        pending_point_ = pt;
+        ctx_.end_step(st);
+        return;
+    }
     bench_session& b = bench();
     if (!(b.exciting() && running_ && same_point(*running_, pt))) {
         running_.reset();
@@ -155,6 +217,15 @@ std::optional<record_amplitudes> live_session::acquire(const step& st, const acq
                                                        bool fit) {
     begin(st);
     const procedure::excitation_point& pt = a.point;
+    if (spec_.resume) {
+        if (const record* kept = kept_record(a)) {
+            journal_.write(ctx_.host().now(), "kept " + kept->file);
+            ctx_.end_step(st);
+            if (!fit) return std::nullopt;
+            return estimate_amplitudes(*kept, header_, estimator_);
+        }
+        bring_bench_to(a);
+    }
     record r = bench().acquire(pt.acquire_s);
     r.mount = a.mount;
     r.mounting_index = a.mounting_index;
@@ -168,6 +239,7 @@ std::optional<record_amplitudes> live_session::acquire(const step& st, const acq
 
 void live_session::ramp_down(const step& st) {
     begin(st);
+    pending_point_.reset();
     bench().ramp_down();
     running_.reset();
     ctx_.end_step(st);

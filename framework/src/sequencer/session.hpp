@@ -99,6 +99,11 @@ struct session_spec {
     const dut_description* dut = nullptr;
     std::filesystem::path out_dir;
     unsigned long long seed = 1;
+    std::string dut_file;             ///< recorded in the record set, for --resume
+    /// Continue the record set already in out_dir (triaxcal run --resume): an acquisition it
+    /// already holds is not taken again, and mounting and excitation are deferred until an
+    /// acquisition needs the bench.
+    bool resume = false;
 };
 
 /// The analysis phase of a run: the record set read back from `record_dir` (raw data first, so
@@ -174,6 +179,18 @@ private:
     std::unique_ptr<bench_session> bench_;
     std::unique_ptr<recordset::writer> records_;
     std::optional<procedure::excitation_point> running_;  ///< the point the table runs at
+    // --resume: the records kept from the interrupted run, which of them were matched, and the
+    // mounting and excitation deferred until an acquisition needs the bench.
+    record_set kept_;
+    std::vector<bool> kept_used_;
+    struct deferred_mount {
+        mounting m;
+        std::string instruction;
+    };
+    std::optional<deferred_mount> pending_mount_;
+    std::optional<procedure::excitation_point> pending_point_;
+    const record* kept_record(const acquisition_request& a);
+    void bring_bench_to(const acquisition_request& a);
     std::optional<calibration_result> result_;
 };
 
