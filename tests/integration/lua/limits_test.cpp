@@ -57,3 +57,19 @@ TEST(lua_limits, within_limits_is_a_pass_with_exit_code_0) {
     EXPECT_EQ(r.code, 0) << r.out << r.err;
     EXPECT_EQ(read_json(out / "results.json")["verdict"], "pass");
 }
+
+TEST(lua_reports, a_report_named_after_the_analysis_is_written_at_once) {
+    scratch dir("report");
+    const fs::path script = dir.write(
+        "report.lua", sim_procedure("matrix-lsq") + body +
+                          "local r = analyze()\n"
+                          "assert(run_mode == 'plan' or r.verdict == 'not-set', r.verdict)\n"
+                          "report('csv')\n");
+    const fs::path out = dir.path() / "run";
+    const auto r =
+        triaxcal_cli({"run", script.string(), "--yes", "--quiet", "--out", out.string()});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;  // no limits: verdict not-set, exit 0
+    EXPECT_TRUE(fs::exists(out / "results.json"));
+    const std::string csv = read_text(out / "results.csv");
+    EXPECT_NE(csv.find("\n2,"), std::string::npos) << "a row for the 2 Hz point:\n" << csv;
+}
