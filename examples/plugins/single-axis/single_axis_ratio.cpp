@@ -4,6 +4,7 @@
 // magnitude is used, so the method works as well for a DUT sampled on its own clock, whose phase
 // against the reference is unknown. Repeats and mountings of the same axis are averaged.
 #include <cmath>
+#include <span>
 #include <string>
 
 #include "triaxcal/error.hpp"
@@ -21,47 +22,65 @@ int motion_axis(const triaxcal::vec3& motion) {
     return -1;
 }
 
+/// The estimator, on per-record amplitudes: S_ii = mean of |V_i| / |A| over the records whose
+/// motion lies along DUT axis i. Both method entries call it, so the host's uncertainty
+/// evaluation (method::estimate) re-runs exactly what analyze() computed.
+void ratio_estimate(std::span<const triaxcal::record_amplitudes> amplitudes,
+                    std::span<const triaxcal::mounting> mountings, triaxcal::point_estimate& out) {
+    out = triaxcal::point_estimate{};
+    double ratio_sum[3] = {0, 0, 0};
+    int count[3] = {0, 0, 0};
+    for (std::size_t k = 0; k < amplitudes.size(); ++k) {
+        const int axis = motion_axis(mountings[k].motion);
+        if (axis < 0)
+            throw triaxcal::analysis_error("single-axis-ratio: mounting " + mountings[k].label +
+                                           " does not move the DUT along one of its axes");
+        const double reference = std::abs(amplitudes[k].reference_accel);
+        if (!(reference > 0)) throw triaxcal::analysis_error("single-axis-ratio: a record has no reference motion");
+        ratio_sum[axis] += std::abs(amplitudes[k].dut[static_cast<std::size_t>(axis)]) / reference;
+        ++count[axis];
+    }
+    for (int i = 0; i < 3; ++i) {
+        if (count[i] == 0) continue;  // no mounting along this axis: left undetermined
+        out.sensitivity[i][i] = ratio_sum[i] / count[i];
+        out.determined[i][i] = true;
+    }
+}
+
 class single_axis_ratio final : public triaxcal::method {
 public:
     std::vector<triaxcal::calibration_point> analyze(const triaxcal::record_set& rs,
                                                      const triaxcal::parameter_map& params) override {
-        const triaxcal::amplitude_estimator estimator = triaxcal::estimator_parameter(params);
         std::vector<triaxcal::calibration_point> points;
-        for (const triaxcal::frequency_group& group : triaxcal::group_by_frequency(rs)) {
-            double ratio_sum[3] = {0, 0, 0};
-            double residual_sq_sum = 0;
-            int count[3] = {0, 0, 0};
-            for (const std::size_t index : group.records) {
-                const triaxcal::record& r = rs.records[index];
-                const int axis = motion_axis(r.mount.motion);
-                if (axis < 0)
-                    throw triaxcal::analysis_error(
-                        "single-axis-ratio: mounting " + std::to_string(r.mounting_index + 1) +
-                        " (" + r.mount.label + ") does not move the DUT along one of its axes");
-                const triaxcal::record_amplitudes a = triaxcal::estimate_amplitudes(r, rs.header, estimator);
-                const double reference = std::abs(a.reference_accel);
-                if (!(reference > 0))
-                    throw triaxcal::analysis_error("single-axis-ratio: record " + r.file +
-                                                   " has no reference motion");
-                ratio_sum[axis] += std::abs(a.dut[axis]) / reference;
-                residual_sq_sum += a.dut_residual_rms[axis] * a.dut_residual_rms[axis];
-                ++count[axis];
-            }
+        for (const auto& f : triaxcal::amplitudes_by_frequency(rs, triaxcal::estimator_parameter(params))) {
+            triaxcal::point_estimate e;
+            ratio_estimate(f.amplitudes, f.mountings, e);
             triaxcal::calibration_point p;
-            p.frequency_hz = group.frequency_hz;
+            p.frequency_hz = f.frequency_hz;
             int determined = 0;
-            for (int i = 0; i < 3; ++i) {
-                if (count[i] == 0) continue;  // no mounting along this axis: left undetermined
-                p.sensitivity[i][i] = ratio_sum[i] / count[i];
-                ++determined;
+            for (int i = 0; i < 3; ++i)
+                if (e.determined[i][i]) {
+                    p.sensitivity[i][i] = e.sensitivity[i][i];
+                    ++determined;
+                }
+            double residual_sq_sum = 0;
+            for (std::size_t k = 0; k < f.amplitudes.size(); ++k) {
+                const int axis = motion_axis(f.mountings[k].motion);
+                residual_sq_sum += std::pow(f.amplitudes[k].dut_residual_rms[static_cast<std::size_t>(axis)], 2);
             }
-            p.records = static_cast<int>(group.records.size());
+            p.records = static_cast<int>(f.amplitudes.size());
             p.residual_rms = std::sqrt(residual_sq_sum / p.records);
             p.condition_number = 1;              // each entry is one ratio: nothing to invert
             p.dof = p.records - determined;      // a mean of n ratios leaves n - 1
             points.push_back(p);
         }
         return points;
+    }
+
+    void estimate(const triaxcal::record_set_header&, double, std::span<const triaxcal::record_amplitudes> amplitudes,
+                  std::span<const triaxcal::mounting> mountings, const triaxcal::parameter_map&,
+                  triaxcal::point_estimate& out) override {
+        ratio_estimate(amplitudes, mountings, out);
     }
 };
 

@@ -57,6 +57,9 @@ for p in results["points"]:
         rel = abs(s[i][i] / rows[i][i] - 1)
         assert rel < 0.01, f"{p['frequency_hz']} Hz: S[{i}][{i}] = {s[i][i]}, truth {rows[i][i]}, {rel:.2%} off"
         assert p["phase_deg"][i][i] is None, "magnitude-only method reported a phase"
+        # The host evaluated its uncertainty through the plugin's method::estimate.
+        u = p["uncertainty"]["main"]["xyz"[i]]
+        assert u is not None and 0 < u["relative_standard"] < 0.01, u
     print(f"{p['frequency_hz']} Hz: " + ", ".join(f"S_{'xyz'[i]*2} = {s[i][i]:.5f}" for i in range(3)))
 PY
 step "ok"
