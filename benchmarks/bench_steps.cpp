@@ -10,8 +10,10 @@
 // Each iteration runs the procedure with N no-op steps and with none, on a fresh bench, and
 // times the difference, so the fixed costs (loading the inputs, opening the instruments, the
 // one real excitation and acquisition, the analysis) cancel: per_step is the overhead of one
-// step. Target: < 5 µs per step. Run: build/bin/bench_steps (a Release build for figures).
+// step, in CPU time of the sequencer's thread (per_step_wall: the same in wall-clock time).
+// Target: < 5 µs per step. Run: build/bin/bench_steps (a Release build for figures).
 #include <benchmark/benchmark.h>
+#include <time.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -51,27 +53,45 @@ fs::path scratch(const std::string& name) {
             std::to_string(++counter));
 }
 
-/// Seconds taken by `run`, on a fresh output directory that is removed afterwards.
-double timed(const std::function<void(const fs::path&)>& run, const std::string& name) {
-    const fs::path out = scratch(name);
-    const auto start = std::chrono::steady_clock::now();
-    run(out);
-    const double s =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    fs::remove_all(out);
-    return s;
+/// Seconds of this thread's CPU time and of wall-clock time.
+struct clocks {
+    double cpu = 0, wall = 0;
+};
+
+clocks now() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return {
+        static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec),
+        std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count()};
 }
 
-/// Reports the time difference of the N-step and 0-step runs, per step.
+/// The time taken by `run`, on a fresh output directory that is removed afterwards.
+clocks timed(const std::function<void(const fs::path&)>& run, const std::string& name) {
+    const fs::path out = scratch(name);
+    const clocks start = now();
+    run(out);
+    const clocks end = now();
+    fs::remove_all(out);
+    return {end.cpu - start.cpu, end.wall - start.wall};
+}
+
+/// Reports the time difference of the N-step and 0-step runs, per step. The sequencer runs on
+/// this thread alone (the simulated instruments are in-process and wait in simulated time), so
+/// its CPU time is the overhead, unaffected by other processes on a busy machine; the
+/// wall-clock difference is reported beside it.
 void measure(benchmark::State& state, const std::function<void(int, const fs::path&)>& run,
              const std::string& name) {
+    double wall = 0;
     for (auto _ : state) {
-        const double with_steps = timed([&](const fs::path& out) { run(no_op_steps, out); }, name);
-        const double without = timed([&](const fs::path& out) { run(0, out); }, name);
-        state.SetIterationTime(with_steps - without);
+        const clocks with_steps = timed([&](const fs::path& out) { run(no_op_steps, out); }, name);
+        const clocks without = timed([&](const fs::path& out) { run(0, out); }, name);
+        state.SetIterationTime(with_steps.cpu - without.cpu);
+        wall += with_steps.wall - without.wall;
     }
     state.counters["per_step"] = benchmark::Counter(
         no_op_steps, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+    state.counters["per_step_wall"] = wall / static_cast<double>(state.iterations()) / no_op_steps;
 }
 
 std::string lua_script(int steps) {

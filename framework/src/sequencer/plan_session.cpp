@@ -4,9 +4,9 @@ namespace triaxcal::sequencer {
 
 plan_session::plan_session(const dut_description& dut) : dut_(dut) {}
 
-void plan_session::record(const step& st) {
-    plan_.steps.push_back(st);
+void plan_session::record(step st) {
     now_ += st.bench_time_s;
+    plan_.steps.push_back(std::move(st));
 }
 
 void plan_session::mount(const step& st, const mounting&, const std::string&) {
@@ -18,7 +18,7 @@ void plan_session::excite(const step& st, const procedure::excitation_point& pt)
     step s = st;
     s.point_index = static_cast<int>(plan_.points.size());
     plan_.points.push_back(pt);
-    record(s);
+    record(std::move(s));
     exciting_ = true;
 }
 
@@ -26,7 +26,7 @@ std::optional<record_amplitudes> plan_session::acquire(const step& st, const acq
                                                        bool fit) {
     step s = st;
     s.point_index = plan_.points.empty() ? -1 : static_cast<int>(plan_.points.size()) - 1;
-    record(s);
+    record(std::move(s));
     if (!fit) return std::nullopt;
     const procedure::excitation_point& pt = a.point;
     const double rate = dut_.sample_rate_hz > 0 ? dut_.sample_rate_hz : 1000.0;

@@ -36,7 +36,7 @@ public:
     plan take_steps() { return std::move(plan_); }
 
 private:
-    void record(const step& st);
+    void record(step st);
     const dut_description& dut_;
     plan plan_;
     double now_ = 0;
