@@ -67,9 +67,8 @@ public:
     bool plan_mode() const { return live_ == nullptr; }
     const procedure::procedure& meta() const { return meta_; }
     const procedure::bench_description& bench() const { return bench_; }
-    const std::vector<dut_description>& batch() const { return duts_; }
-    /// Plan mode: the steps of each DUT (in order) and the clipping notes.
-    const std::vector<dut_plan>& plans() const { return plans_; }
+    /// Plan mode, after run(): the steps of each DUT in order (moved out), the clipping notes
+    /// and the script's warnings.
     std::vector<dut_plan> take_plans() { return std::move(plans_); }
     const std::vector<std::string>& notes() const { return all_notes_; }
     const std::vector<std::string>& warnings() const { return warnings_; }
@@ -78,11 +77,11 @@ public:
     /// The live session of the current DUT (nullptr in plan mode or between DUTs).
     sequencer::live_session* current_session();
 
-    struct dut_state;  ///< per-DUT bookkeeping (procedure_api.cpp)
+    struct dut_state;  ///< per-DUT bookkeeping (procedure_state.hpp)
 
 private:
     void register_api();
-    // The API functions (procedure_api.cpp, step_api.cpp).
+    // The API functions (procedure_api.cpp, dut_api.cpp, step_api.cpp).
     std::vector<value> declare(const arguments& a);
     std::vector<value> use_dut(const arguments& a);
     std::vector<value> mount(const arguments& a);
@@ -95,7 +94,8 @@ private:
     std::vector<value> set_limits(const arguments& a);
     std::vector<value> log(const arguments& a, bool warning);
 
-    /// The script line a call came from: the innermost frame outside the procedure library.
+    /// The script line a call came from: the innermost frame in the script itself (a call made
+    /// by a library function is located at the script line that called the library).
     source_location where(const arguments& a) const;
     void require_declared(const char* function, const source_location& at) const;
     dut_state& current(const char* function, const source_location& at);
