@@ -15,7 +15,8 @@ public:
     explicit modbus_environment(const instrument_context& c)
         : uri_(c.settings.string("uri")),
           label_(drivers::instrument_label(c.role.empty() ? "environment" : c.role,
-                                           "modbus-environment", uri_)) {
+                                           "modbus-environment", uri_)),
+          host_(c.host) {
         drivers::labelled(label_, "configuration", [&] {
             map_ = modbus::load_register_map(
                 drivers::find_data_file(c.settings.string("register_map"), "maps", "register_map")
@@ -23,6 +24,11 @@ public:
             if (!map_.has("temperature") && !map_.has("humidity"))
                 throw error(map_.file + ": needs a temperature or a humidity register");
             client_.emplace(uri_);
+            if (host_)
+                client_->set_retry_observer([this](const modbus::modbus_error& e, int attempt) {
+                    host_->log_warning(label_ + ": " + e.detail() + "; retrying (attempt " +
+                                       std::to_string(attempt + 1) + ")");
+                });
         });
     }
 
@@ -50,6 +56,7 @@ public:
 
 private:
     std::string uri_, label_;
+    host_services* host_;
     modbus::register_map map_;
     std::optional<modbus::client> client_;
     std::string identity_;

@@ -29,6 +29,10 @@ public:
                     .string(),
                 {"enable", "frequency", "amplitude", "status"});
             client_.emplace(uri_);
+            client_->set_retry_observer([this](const modbus::modbus_error& e, int attempt) {
+                host_->log_warning(label_ + ": " + e.detail() + "; retrying (attempt " +
+                                   std::to_string(attempt + 1) + ")");
+            });
         });
     }
 
