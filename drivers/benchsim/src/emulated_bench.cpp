@@ -105,8 +105,8 @@ void emulated_bench::controller_observe() {
     const lock l(m_);
     if (running_ && now_ < t_full_) {
         advance_to(t_full_);
-    } else if (!running_ && !world_.at_rest(now_)) {
-        advance_to(world_.ramp_down(now_));
+    } else if (!running_ && now_ < t_rest_) {
+        advance_to(t_rest_);  // the controller's own ramp to rest (not a generator's motion)
     }
     if (running_ && !trip_done_ && s_.trip != trip_kind::none && s_.trip_after_starts > 0 &&
         starts_ >= s_.trip_after_starts && now_ >= t_full_)

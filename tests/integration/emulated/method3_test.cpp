@@ -10,20 +10,9 @@
 namespace triaxcal::emulated {
 namespace {
 
-TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
-    const fs::path dir = fresh_dir("compare");
-    const finished in_process = run_program(
-        {program("triaxcal"), "run", source("procedures/method3-matrix.yaml"), "--dut",
-         source(own_clock_dut), "--out", (dir / "sim").string(), "--seed", "1", "--yes", "--quiet"},
-        120);
-    ASSERT_EQ(in_process.code, 0) << in_process.err;
-    const emulated_run emu = run_method3({"--seed", "1"});
-    ASSERT_EQ(emu.host.code, 0) << emu.host.out << emu.host.err << emu.emulator_err;
-    // The whole run over Modbus, SCPI and the pty in seconds (the emulator's event-driven
-    // clock): 530 s of bench time must not take even a tenth of that in wall time.
-    EXPECT_LT(emu.host.seconds, 53.0);
-
-    const auto a = results(dir / "sim"), b = results(emu.out);
+/// Every main sensitivity of `b` agrees with `a`'s within their uncertainty, frequency by
+/// frequency, and the environment was read through the registers.
+void expect_compatible(const nlohmann::json& a, const nlohmann::json& b) {
     ASSERT_EQ(a["points"].size(), 5u);
     ASSERT_EQ(b["points"].size(), a["points"].size());
     const char* axes[] = {"x", "y", "z"};
@@ -52,10 +41,34 @@ TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
         EXPECT_NEAR(pb["environment"]["temperature_c"]["mean"].get<double>(),
                     pa["environment"]["temperature_c"]["mean"].get<double>(), 0.2);
     }
+}
+
+TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
+    const fs::path dir = fresh_dir("compare");
+    const finished in_process = run_program(
+        {program("triaxcal"), "run", source("procedures/method3-matrix.yaml"), "--dut",
+         source(own_clock_dut), "--out", (dir / "sim").string(), "--seed", "1", "--yes", "--quiet"},
+        120);
+    ASSERT_EQ(in_process.code, 0) << in_process.err;
+    const auto reference = results(dir / "sim");
+
+    // The Modbus shaker controller.
+    const emulated_run emu = run_method3({"--seed", "1"});
+    ASSERT_EQ(emu.host.code, 0) << emu.host.out << emu.host.err << emu.emulator_err;
+    // The whole run over Modbus, SCPI and the pty in seconds (the emulator's event-driven
+    // clock): 530 s of bench time must not take even a tenth of that in wall time.
+    EXPECT_LT(emu.host.seconds, 53.0);
+    expect_compatible(reference, results(emu.out));
     const std::string recordset = read_text(emu.out / "recordset.yaml");
     for (const char* device : {"benchsim SC-100", "benchsim RS-360", "benchsim TH-20",
                                "DIG-4", "LDV-0001", "framed with CRC-16"})
         EXPECT_NE(recordset.find(device), std::string::npos) << device;
+
+    // The function generator driving the amplifier, the other exciter of the emulator.
+    const emulated_run gen = run_method3({"--seed", "1"}, 120, "emulated-generator.yaml");
+    ASSERT_EQ(gen.host.code, 0) << gen.host.out << gen.host.err << gen.emulator_err;
+    expect_compatible(reference, results(gen.out));
+    EXPECT_NE(read_text(gen.out / "recordset.yaml").find("33500-style generator"), std::string::npos);
 }
 
 }  // namespace

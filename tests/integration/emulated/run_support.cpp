@@ -12,12 +12,13 @@ std::vector<std::string> method3_command(const fs::path& bench, const fs::path& 
             "--quiet"};
 }
 
-emulated_run run_method3(const std::vector<std::string>& emulator_args, double timeout_s) {
+emulated_run run_method3(const std::vector<std::string>& emulator_args, double timeout_s,
+                         const std::string& bench) {
     emulator e(emulator_args);
     const fs::path dir = fresh_dir("method3");
     emulated_run r;
     r.out = dir / "run";
-    r.host = run_program(method3_command(e.bench_file(dir), r.out), timeout_s);
+    r.host = run_program(method3_command(e.bench_file(dir, bench), r.out), timeout_s);
     e.stop();
     r.emulator_err = e.stderr_text();
     return r;

@@ -20,9 +20,10 @@ struct emulated_run {
 
 /// The triaxcal command line running procedures/method3-matrix.yaml on `bench` into `out`.
 std::vector<std::string> method3_command(const fs::path& bench, const fs::path& out);
-/// Starts an emulator with `emulator_args`, runs Method 3 over it (bounded by `timeout_s`),
-/// stops the emulator.
-emulated_run run_method3(const std::vector<std::string>& emulator_args, double timeout_s = 120);
+/// Starts an emulator with `emulator_args`, runs Method 3 over it on examples/benches/`bench`
+/// (bounded by `timeout_s`), stops the emulator.
+emulated_run run_method3(const std::vector<std::string>& emulator_args, double timeout_s = 120,
+                         const std::string& bench = "emulated.yaml");
 
 /// Records kept in a run's directory (reference files on disk).
 int records_on_disk(const fs::path& run);
