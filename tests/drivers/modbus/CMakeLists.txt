@@ -1,7 +1,7 @@
 # drivers/modbus: pure helpers and URI options, then the client against the in-process
 # libmodbus TCP server (loopback, port picked by the system) with injected faults.
 triaxcal_add_test(driver_modbus_test
-  SOURCES words_options_test.cpp client_test.cpp
+  SOURCES words_options_test.cpp client_test.cpp register_map_test.cpp
   LIBRARIES triaxcal_modbus)
 
 # Peer test: the driver against a Modbus TCP server from the npm package modbus-serial, so the
