@@ -13,7 +13,7 @@ namespace {
 /// Every main sensitivity of `b` agrees with `a`'s within their uncertainty, frequency by
 /// frequency, and the environment was read through the registers.
 void expect_compatible(const nlohmann::json& a, const nlohmann::json& b) {
-    ASSERT_EQ(a["points"].size(), 5u);
+    ASSERT_FALSE(a["points"].empty());
     ASSERT_EQ(b["points"].size(), a["points"].size());
     const char* axes[] = {"x", "y", "z"};
     for (std::size_t p = 0; p < a["points"].size(); ++p) {
@@ -69,6 +69,23 @@ TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
     ASSERT_EQ(gen.host.code, 0) << gen.host.out << gen.host.err << gen.emulator_err;
     expect_compatible(reference, results(gen.out));
     EXPECT_NE(read_text(gen.out / "recordset.yaml").find("33500-style generator"), std::string::npos);
+}
+
+TEST(EmulatedBench, AnalogDutThroughTheDigitizerAgreesWithTheInProcessSimulator) {
+    // A piezoelectric DUT (analog, mV) read by scpi-digitizer in the dut role from channels 2-4
+    // of the acquisition its daq role armed: Method 2 (tilted clamp, one position) both ways.
+    const fs::path dir = fresh_dir("analog");
+    const std::string dut = "examples/duts/piezo-sim.yaml";
+    const finished in_process = run_program(
+        {program("triaxcal"), "run", source("procedures/method2-clamp.yaml"), "--dut", source(dut),
+         "--out", (dir / "sim").string(), "--seed", "1", "--yes", "--quiet"},
+        120);
+    ASSERT_EQ(in_process.code, 0) << in_process.err;
+    const emulated_run emu = run_procedure({"--seed", "1"}, source("procedures/method2-clamp.yaml"),
+                                           "emulated-analog.yaml", dut);
+    ASSERT_EQ(emu.host.code, 0) << emu.host.out << emu.host.err << emu.emulator_err;
+    expect_compatible(results(dir / "sim"), results(emu.out));
+    EXPECT_NE(read_text(emu.out / "recordset.yaml").find("channels 2,3,4"), std::string::npos);
 }
 
 }  // namespace

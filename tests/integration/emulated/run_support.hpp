@@ -25,6 +25,11 @@ std::vector<std::string> method3_command(const fs::path& bench, const fs::path& 
 emulated_run run_method3(const std::vector<std::string>& emulator_args, double timeout_s = 120,
                          const std::string& bench = "emulated.yaml");
 
+/// Starts an emulator serving `dut` with `emulator_args`, runs `procedure` (a path) on
+/// examples/benches/`bench` over it with that DUT, stops the emulator.
+emulated_run run_procedure(const std::vector<std::string>& emulator_args, const std::string& procedure,
+                           const std::string& bench, const std::string& dut, double timeout_s = 120);
+
 /// Records kept in a run's directory (reference files on disk).
 int records_on_disk(const fs::path& run);
 /// The roles of the journal's "close ROLE PLUGIN" lines, in order.
