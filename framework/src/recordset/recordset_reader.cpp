@@ -45,6 +45,16 @@ void read_reference(checker& c, const field& f, record_set_header& h) {
     if (const auto u = m.require("unit")) h.reference_unit = c.string(*u).value_or("");
 }
 
+/// The `format:` a file states, "" when it states none (read without indexing the node: indexing
+/// a malformed map can throw, and the reader must only ever report).
+std::string stated_format(const YAML::Node& root) {
+    if (!root.IsMap()) return "";
+    for (const auto& kv : root)
+        if (kv.first.IsScalar() && kv.first.Scalar() == "format" && kv.second.IsScalar())
+            return kv.second.Scalar();
+    return "";
+}
+
 void read_record(checker& c, const field& f, std::vector<record>& out) {
     map_view m(c, f, {"file", "dut_file", "synchronized", "mounting", "mounting_index",
                       "frequency_hz", "repeat", "excitation", "environment"});
@@ -98,11 +108,8 @@ record_set read_text(const std::string& yaml_text, const std::string& file, cons
     checker c(file, diags);
     record_set rs;
     const field top{YAML::Node(), root, ""};
-    if (yaml_check::check_format(c, root,
-                                  root.IsMap() && root["format"].IsScalar() &&
-                                          root["format"].Scalar() == legacy_format_string
-                                      ? legacy_format_string
-                                      : format_string)) {
+    if (yaml_check::check_format(c, root, stated_format(root) == legacy_format_string ? legacy_format_string
+                                                                               : format_string)) {
         map_view m(c, top, {"format", "dut", "reference", "gravity_mps2", "run", "instruments", "records"});
         if (m.is_map()) {
             if (const auto d = m.require("dut")) read_dut(c, *d, rs.header);
