@@ -43,6 +43,18 @@ void expect_compatible(const nlohmann::json& a, const nlohmann::json& b) {
     }
 }
 
+/// `triaxcal compare` of the two results: exit 0 (every |E_n| <= 1) over `comparisons` main
+/// sensitivities (3 per shared frequency).
+void expect_compare(const fs::path& a, const fs::path& b, std::size_t comparisons) {
+    const finished f = run_program({program("triaxcal"), "compare", (a / "results.json").string(),
+                                    (b / "results.json").string(), "--format", "json"},
+                                   60);
+    ASSERT_EQ(f.code, 0) << f.out << f.err;
+    const auto j = nlohmann::json::parse(f.out);
+    EXPECT_TRUE(j["compatible"].get<bool>());
+    EXPECT_EQ(j["comparisons"].size(), comparisons);
+}
+
 TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
     const fs::path dir = fresh_dir("compare");
     const finished in_process = run_program(
@@ -59,6 +71,7 @@ TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
     // clock): 530 s of bench time must not take even a tenth of that in wall time.
     EXPECT_LT(emu.host.seconds, 53.0);
     expect_compatible(reference, results(emu.out));
+    expect_compare(dir / "sim", emu.out, 15);
     const std::string recordset = read_text(emu.out / "recordset.yaml");
     for (const char* device : {"benchsim SC-100", "benchsim RS-360", "benchsim TH-20",
                                "DIG-4", "LDV-0001", "framed with CRC-16"})
@@ -68,6 +81,7 @@ TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
     const emulated_run gen = run_method3({"--seed", "1"}, 120, "emulated-generator.yaml");
     ASSERT_EQ(gen.host.code, 0) << gen.host.out << gen.host.err << gen.emulator_err;
     expect_compatible(reference, results(gen.out));
+    expect_compare(dir / "sim", gen.out, 15);
     EXPECT_NE(read_text(gen.out / "recordset.yaml").find("33500-style generator"), std::string::npos);
 }
 
@@ -85,6 +99,7 @@ TEST(EmulatedBench, AnalogDutThroughTheDigitizerAgreesWithTheInProcessSimulator)
                                            "emulated-analog.yaml", dut);
     ASSERT_EQ(emu.host.code, 0) << emu.host.out << emu.host.err << emu.emulator_err;
     expect_compatible(results(dir / "sim"), results(emu.out));
+    expect_compare(dir / "sim", emu.out, 12);  // 4 frequencies
     EXPECT_NE(read_text(emu.out / "recordset.yaml").find("channels 2,3,4"), std::string::npos);
 }
 
