@@ -14,16 +14,20 @@ using lock = std::lock_guard<std::mutex>;
 // The host seeds the instrument of the i-th role (exciter, reference, daq, dut, positioner,
 // environment) with run seed + i, and each simulated instrument derives its stream from that
 // and its role name: the emulator derives the same streams, so one seed gives one bench.
-std::uint64_t role_seed(std::uint64_t seed, int index) { return seed + static_cast<unsigned>(index); }
+std::uint64_t role_seed(std::uint64_t seed, int index) {
+    return seed + static_cast<unsigned>(index);
+}
 
 const dut_description& checked(const dut_description& d) {
     if (!d.simulation)
-        throw error("DUT \"" + d.id + "\" has no simulation section: the emulator cannot produce its output");
-    if (d.output == output_kind::digital && d.simulation->synchronized)
         throw error("DUT \"" + d.id +
-                    "\" is digital on the DAQ's clock; the emulator streams a digital DUT on its own "
-                    "clock over the serial link (simulation.synchronized: false) or digitises an "
-                    "analog one");
+                    "\" has no simulation section: the emulator cannot produce its output");
+    if (d.output == output_kind::digital && d.simulation->synchronized)
+        throw error(
+            "DUT \"" + d.id +
+            "\" is digital on the DAQ's clock; the emulator streams a digital DUT on its own "
+            "clock over the serial link (simulation.synchronized: false) or digitises an "
+            "analog one");
     return d;
 }
 }  // namespace
@@ -139,7 +143,8 @@ int emulated_bench::controller_starts() const {
 
 void emulated_bench::stage_move(double alpha_deg) {
     const lock l(m_);
-    if (!world_.at_rest(now_)) throw error("the table is moving: the stage refuses to turn the clamp");
+    if (!world_.at_rest(now_))
+        throw error("the table is moving: the stage refuses to turn the clamp");
     move_end_ = now_ + std::abs(alpha_deg - alpha_) / s_.stage_speed_deg_s;
     target_ = alpha_deg;
     // As the simulated operator does: the clamp sits off by a rotation uniform in

@@ -48,7 +48,8 @@ fault_spec parse_fault(const std::string& text) {
             f.exception_code = 0;
         }
         if (f.exception_code < 1 || f.exception_code > 255)
-            throw std::invalid_argument("modbus-exception needs =CODE in 1..255 in \"" + text + "\"");
+            throw std::invalid_argument("modbus-exception needs =CODE in 1..255 in \"" + text +
+                                        "\"");
     } else if (s == "scpi-drop") {
         f.kind = fault_kind::scpi_drop;
     } else if (s == "scpi-late") {

@@ -13,9 +13,9 @@ enum class fault_kind { modbus_drop, modbus_late, modbus_exception, scpi_drop, s
 
 struct fault_spec {
     fault_kind kind = fault_kind::modbus_drop;
-    bool always = false;        ///< every request from the n-th on; else only the n-th
-    std::uint64_t at = 1;       ///< 1-based count of Modbus requests, or SCPI queries
-    int exception_code = 0;     ///< for modbus_exception
+    bool always = false;     ///< every request from the n-th on; else only the n-th
+    std::uint64_t at = 1;    ///< 1-based count of Modbus requests, or SCPI queries
+    int exception_code = 0;  ///< for modbus_exception
     bool fired = false;
 };
 

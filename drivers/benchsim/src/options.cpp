@@ -23,7 +23,8 @@ double to_number(const std::string& option, const std::string& v, double min, do
 }
 int to_int(const std::string& option, const std::string& v, int min, int max) {
     const double x = to_number(option, v, min, max);
-    if (x != std::floor(x)) throw std::invalid_argument(option + ": expected an integer, got \"" + v + "\"");
+    if (x != std::floor(x))
+        throw std::invalid_argument(option + ": expected an integer, got \"" + v + "\"");
     return static_cast<int>(x);
 }
 }  // namespace
@@ -75,8 +76,8 @@ program_options parse_options(const std::vector<std::string>& args) {
              b.seed = static_cast<std::uint64_t>(to_number(n, v, 0, 9007199254740992.0));
          }},
         {"--host", [&](const std::string&, const std::string& v) { o.host = v; }},
-        {"--modbus-port",
-         [&](const std::string& n, const std::string& v) { o.modbus_port = to_int(n, v, 0, 65535); }},
+        {"--modbus-port", [&](const std::string& n,
+                              const std::string& v) { o.modbus_port = to_int(n, v, 0, 65535); }},
         {"--scpi-port",
          [&](const std::string& n, const std::string& v) { o.scpi_port = to_int(n, v, 0, 65535); }},
         {"--serial-link", [&](const std::string&, const std::string& v) { o.serial_link = v; }},
@@ -107,12 +108,17 @@ program_options parse_options(const std::vector<std::string>& args) {
          }},
         {"--trip",
          [&](const std::string& n, const std::string& v) {
-             if (v == "interlock") b.trip = trip_kind::interlock;
-             else if (v == "overcurrent") b.trip = trip_kind::overcurrent;
-             else if (v == "overtemperature") b.trip = trip_kind::overtemperature;
+             if (v == "interlock")
+                 b.trip = trip_kind::interlock;
+             else if (v == "overcurrent")
+                 b.trip = trip_kind::overcurrent;
+             else if (v == "overtemperature")
+                 b.trip = trip_kind::overtemperature;
              else
-                 throw std::invalid_argument(n + ": expected interlock, overcurrent or "
-                                                 "overtemperature, got \"" + v + "\"");
+                 throw std::invalid_argument(n +
+                                             ": expected interlock, overcurrent or "
+                                             "overtemperature, got \"" +
+                                             v + "\"");
          }},
         {"--trip-after-starts",
          [&](const std::string& n, const std::string& v) {
@@ -128,7 +134,8 @@ program_options parse_options(const std::vector<std::string>& args) {
             return o;
         }
         const auto it = options.find(a);
-        if (it == options.end()) throw std::invalid_argument("unknown option \"" + a + "\" (see --help)");
+        if (it == options.end())
+            throw std::invalid_argument("unknown option \"" + a + "\" (see --help)");
         if (i + 1 == args.size()) throw std::invalid_argument(a + " needs a value");
         it->second(a, args[++i]);
     }

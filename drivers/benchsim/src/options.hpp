@@ -15,7 +15,7 @@ struct program_options {
     int scpi_port = 5025;
     std::string serial_link = "/tmp/triaxcal-benchsim.tty";
     std::string dut_file;
-    bench_settings bench;     ///< everything but the DUT, which main loads from dut_file
+    bench_settings bench;  ///< everything but the DUT, which main loads from dut_file
     std::vector<fault_spec> faults;
     std::chrono::milliseconds late{1500};
     double corrupt_rate = 0;

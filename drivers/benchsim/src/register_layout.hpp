@@ -13,12 +13,14 @@ inline constexpr int amplitude = 4;    // f32, m/s^2 peak (2 registers)
 inline constexpr int ramp = 6;         // u16, 0.1 s
 inline constexpr int fault_reset = 7;  // u16: write 1 to clear a latched fault
 // Shaker controller: input registers (state).
-inline constexpr int status = 0;     // u16: 0 at rest, 1 ramping up, 2 at level, 3 ramping down, 4 fault
-inline constexpr int interlock = 1;  // u16: 0 closed, 1 open
+inline constexpr int status =
+    0;  // u16: 0 at rest, 1 ramping up, 2 at level, 3 ramping down, 4 fault
+inline constexpr int interlock = 1;   // u16: 0 closed, 1 open
 inline constexpr int fault_code = 2;  // u16: 0 none, 1 interlock open, 2 amplifier overcurrent,
                                       // 3 amplifier overtemperature, 4 set point beyond limits
 inline constexpr int starts = 3;      // u16: excitation starts since power-up
-inline constexpr int controller_identity = 8;  // model ascii 8 words, serial u32 at +8, firmware u16 at +10
+inline constexpr int controller_identity =
+    8;  // model ascii 8 words, serial u32 at +8, firmware u16 at +10
 
 // Temperature and humidity transmitter TH-20: input registers.
 inline constexpr int temperature = 100;  // i16, 0.01 degC

@@ -82,8 +82,8 @@ std::optional<std::string> scpi_front::execute(const std::string& h, const std::
     const auto value = number(arg);
     auto needs_number = [&]() -> bool {
         if (value) return true;
-        push_error(arg.empty() ? -109 : -224, arg.empty() ? "Missing parameter"
-                                                          : "Illegal parameter value");
+        push_error(arg.empty() ? -109 : -224,
+                   arg.empty() ? "Missing parameter" : "Illegal parameter value");
         return false;
     };
     if (h == "*IDN?")
@@ -112,13 +112,15 @@ std::optional<std::string> scpi_front::execute(const std::string& h, const std::
     // --- generator ---
     if (h == "FUNC" || h == "FUNC:SHAP") {
         const std::string f = upper(arg);
-        if (f != "SIN" && f != "SINUSOID") push_error(-224, "Illegal parameter value; only SIN emulated");
+        if (f != "SIN" && f != "SINUSOID")
+            push_error(-224, "Illegal parameter value; only SIN emulated");
         return std::nullopt;
     }
     if (h == "FUNC?") return "SIN";
     if (h == "FREQ" || h == "FREQUENCY") {
         if (!needs_number()) return std::nullopt;
-        if (*value < 1e-6 || *value > 30e6) return push_error(-222, "Data out of range"), std::nullopt;
+        if (*value < 1e-6 || *value > 30e6)
+            return push_error(-222, "Data out of range"), std::nullopt;
         bench_.generator_set(*value, bench_.generator_amplitude_vpp());
         return std::nullopt;
     }

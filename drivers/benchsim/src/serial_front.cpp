@@ -52,14 +52,15 @@ void serial_front::send(const dut_block& block, std::uint64_t skipped) {
             static_cast<std::uint16_t>(encoder_.next_sequence() + (skipped & 0xFFFF)));
         for (std::size_t k = 0; k < block.t.size(); ++k) {
             const std::size_t start = bytes.size();
-            encoder_.encode(serial::stream_sample{block.t[k], {block.xyz[0][k], block.xyz[1][k],
-                                                               block.xyz[2][k]}},
-                            bytes);
+            encoder_.encode(
+                serial::stream_sample{block.t[k],
+                                      {block.xyz[0][k], block.xyz[1][k], block.xyz[2][k]}},
+                bytes);
             if (corrupt_rate_ > 0 && corruption_.uniform() < corrupt_rate_) {
                 // One payload byte flipped: the CRC refuses the frame, the decoder resynchronises.
-                const auto at = start + serial::frame_header_bytes +
-                                static_cast<std::size_t>(corruption_.uniform() *
-                                                         serial::sample_payload_bytes);
+                const auto at =
+                    start + serial::frame_header_bytes +
+                    static_cast<std::size_t>(corruption_.uniform() * serial::sample_payload_bytes);
                 bytes[at] ^= 0xFF;
                 ++corrupted;
             }

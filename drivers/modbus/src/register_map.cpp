@@ -107,7 +107,8 @@ std::string register_map::fault_text(int code) const {
            (it == fault_codes.end() ? std::string("not in the register map") : it->second) + ")";
 }
 
-register_map load_register_map(const std::string& file, std::initializer_list<std::string> required) {
+register_map load_register_map(const std::string& file,
+                               std::initializer_list<std::string> required) {
     checker c{file, {}};
     register_map m;
     m.file = file;
@@ -176,7 +177,7 @@ register_map load_register_map(const std::string& file, std::initializer_list<st
 }
 
 std::vector<std::uint16_t> encode_value(const register_spec& r, word_order order, double value,
-                                         rounding mode) {
+                                        rounding mode) {
     const double raw = value * r.scale;
     auto refuse = [&](const char* range) {
         throw error("register " + r.name + ": " + std::to_string(value) + " (raw " +
@@ -261,8 +262,9 @@ std::string read_identity(client& c, const register_map& m) {
     std::string id = m.has("model") ? read_text(c, m.at("model")) : m.model;
     if (m.has("serial")) {
         const register_spec& r = m.at("serial");
-        id += ", serial " + (r.type == value_type::ascii ? read_text(c, r)
-                                                         : std::to_string(std::llround(read_value(c, m, r))));
+        id += ", serial " + (r.type == value_type::ascii
+                                 ? read_text(c, r)
+                                 : std::to_string(std::llround(read_value(c, m, r))));
     }
     if (m.has("firmware")) {
         const register_spec& r = m.at("firmware");
@@ -280,7 +282,8 @@ std::string read_identity(client& c, const register_map& m) {
 void write_value(client& c, const register_map& m, const register_spec& r, double value,
                  rounding mode) {
     if (r.table != register_table::holding)
-        throw error(m.file + ": register " + r.name + " is an input register: it cannot be written");
+        throw error(m.file + ": register " + r.name +
+                    " is an input register: it cannot be written");
     const auto regs = encode_value(r, m.words, value, mode);
     if (regs.size() == 1) {
         c.write_register(r.address, regs[0]);

@@ -89,8 +89,10 @@ command_table load_command_table(const std::string& file,
                 lines.push_back(kv.second.as<std::string>());
             } else if (kv.second.IsSequence()) {
                 for (const auto& l : kv.second) {
-                    if (!l.IsScalar()) fail(l, "commands." + name, "expected a command line");
-                    else lines.push_back(l.as<std::string>());
+                    if (!l.IsScalar())
+                        fail(l, "commands." + name, "expected a command line");
+                    else
+                        lines.push_back(l.as<std::string>());
                 }
             } else {
                 fail(kv.second, "commands." + name, "expected a line or a list of lines");
@@ -106,8 +108,10 @@ command_table load_command_table(const std::string& file,
         } else {
             for (const auto& kv : props) {
                 if (!kv.second.IsScalar())
-                    fail(kv.second, "properties." + kv.first.as<std::string>(), "expected a scalar");
-                else t.properties[kv.first.as<std::string>()] = kv.second.as<std::string>();
+                    fail(kv.second, "properties." + kv.first.as<std::string>(),
+                         "expected a scalar");
+                else
+                    t.properties[kv.first.as<std::string>()] = kv.second.as<std::string>();
             }
         }
     }

@@ -37,7 +37,8 @@ public:
     void open() override {
         drivers::labelled(label_, "open", [&] {
             client_->connect();
-            identity_ = modbus::read_identity(*client_, map_) + " (" + uri_ + ", map " + map_.file + ")";
+            identity_ =
+                modbus::read_identity(*client_, map_) + " (" + uri_ + ", map " + map_.file + ")";
         });
     }
 

@@ -41,10 +41,12 @@ public:
     void open() override {
         drivers::labelled(label_, "open", [&] {
             client_->connect();
-            identity_ = modbus::read_identity(*client_, map_) + " (" + uri_ + ", map " + map_.file + ")";
+            identity_ =
+                modbus::read_identity(*client_, map_) + " (" + uri_ + ", map " + map_.file + ")";
         });
-        check_fault(read_state(), "open: the controller reports a latched fault; clear it at the "
-                                  "controller before the run");
+        check_fault(read_state(),
+                    "open: the controller reports a latched fault; clear it at the "
+                    "controller before the run");
     }
 
     void close() noexcept override { client_->close(); }
@@ -55,7 +57,8 @@ public:
         check_fault(read_state(), doing);
         drivers::labelled(label_, doing, [&] {
             modbus::write_value(*client_, map_, map_.at("frequency"), e.frequency_hz);
-            // Never more than the host checked against the limits (preflight clips to them exactly).
+            // Never more than the host checked against the limits (preflight clips to them
+            // exactly).
             modbus::write_value(*client_, map_, map_.at("amplitude"), e.acceleration_mps2,
                                 modbus::rounding::toward_zero);
             if (map_.has("ramp")) modbus::write_value(*client_, map_, map_.at("ramp"), e.ramp_s);
@@ -72,8 +75,8 @@ public:
         });
         host_->wait(ramp_s_);
         // A latched fault means the controller has removed the drive: the table is at rest.
-        const controller_state s =
-            wait_for({map_.value("status", "at_rest"), fault_status()}, "ramp down", "at rest", false);
+        const controller_state s = wait_for({map_.value("status", "at_rest"), fault_status()},
+                                            "ramp down", "at rest", false);
         if (s.status == fault_status())
             host_->log_warning(label_ + ": at rest with a latched " + map_.fault_text(s.fault));
     }
@@ -108,9 +111,11 @@ private:
             controller_state s;
             s.status = modbus::read_value(*client_, map_, map_.at("status"));
             if (map_.has("interlock"))
-                s.interlock = static_cast<int>(modbus::read_value(*client_, map_, map_.at("interlock")));
+                s.interlock =
+                    static_cast<int>(modbus::read_value(*client_, map_, map_.at("interlock")));
             if (map_.has("fault_code"))
-                s.fault = static_cast<int>(modbus::read_value(*client_, map_, map_.at("fault_code")));
+                s.fault =
+                    static_cast<int>(modbus::read_value(*client_, map_, map_.at("fault_code")));
             return s;
         });
     }
@@ -155,7 +160,8 @@ private:
     /// The bench limits as this exciter's own interlock, before anything is sent.
     void check_limits(const excitation& e) const {
         const std::string problem = drivers::limit_problem(limits_, e);
-        if (!problem.empty()) throw instrument_error(label_, "refused " + describe(e) + ": " + problem);
+        if (!problem.empty())
+            throw instrument_error(label_, "refused " + describe(e) + ": " + problem);
     }
 
     std::string role_, uri_, label_;

@@ -66,9 +66,9 @@ public:
                 return modbus::read_value(*client_, map_, map_.at("clamp_theta"));
             });
             if (std::abs(reported - theta_) > theta_tolerance_ + 1e-6)
-                throw instrument_error(label_, "open: the stage reports a clamp at theta = " +
-                                                   deg(reported) + ", the bench file says " +
-                                                   deg(theta_) + " (clamp_theta_deg)");
+                throw instrument_error(
+                    label_, "open: the stage reports a clamp at theta = " + deg(reported) +
+                                ", the bench file says " + deg(theta_) + " (clamp_theta_deg)");
         }
     }
 
@@ -77,12 +77,14 @@ public:
     void mount(const mounting& nominal, const std::string&) override {
         const std::string doing = "mount \"" + nominal.label + "\"";
         if (nominal.fixture != fixture_kind::clamp)
-            throw instrument_error(label_, doing + ": the rotary stage turns the inclined clamp "
-                                                   "and reaches only clamp mountings");
+            throw instrument_error(label_, doing +
+                                               ": the rotary stage turns the inclined clamp "
+                                               "and reaches only clamp mountings");
         if (std::abs(nominal.theta_deg - theta_) > theta_tolerance_)
-            throw instrument_error(label_, doing + ": cannot reach theta = " + deg(nominal.theta_deg) +
-                                               ": the clamp on the stage is fixed at theta = " +
-                                               deg(theta_) + " (clamp_theta_deg)");
+            throw instrument_error(
+                label_, doing + ": cannot reach theta = " + deg(nominal.theta_deg) +
+                            ": the clamp on the stage is fixed at theta = " + deg(theta_) +
+                            " (clamp_theta_deg)");
         double alpha = std::fmod(nominal.alpha_deg, 360.0);
         if (alpha < 0) alpha += 360;
         drivers::labelled(label_, doing, [&] {

@@ -76,14 +76,14 @@ public:
 
     void open() override {
         if (role_ == "dut") {  // the daq role configures; this one only reads its channels
-            identity_ = with_retries("*IDN?", [&] { return idn(); }) + ", channels " + channel_list();
+            identity_ =
+                with_retries("*IDN?", [&] { return idn(); }) + ", channels " + channel_list();
             return;
         }
         identity_ = with_retries("*IDN?", [&] { return idn(); }) + ", channel " + channel_list() +
                     " at " + scpi::format_number(scale_) + " reference units per V";
         for (const char* name : {"setup", "sample_rate", "range"})
-            if (table_.has(name))
-                send(name, {{"sample_rate_hz", rate_}, {"range_v", range_}});
+            if (table_.has(name)) send(name, {{"sample_rate_hz", rate_}, {"range_v", range_}});
     }
 
     void close() noexcept override { client_->close(); }
@@ -137,11 +137,14 @@ private:
     template <class Op>
     auto with_retries(const std::string& doing, Op&& op) -> decltype(op()) {
         return drivers::labelled(label_, doing, [&] {
-            return scpi::retry_transient(retries_, [&](const scpi::scpi_error& e, int attempt) {
-                host_->log_warning(label_ + ": " + doing + ": " + e.detail() + "; retrying (attempt " +
-                                   std::to_string(attempt + 1) + " of " +
-                                   std::to_string(retries_ + 1) + ")");
-            }, op);
+            return scpi::retry_transient(
+                retries_,
+                [&](const scpi::scpi_error& e, int attempt) {
+                    host_->log_warning(label_ + ": " + doing + ": " + e.detail() +
+                                       "; retrying (attempt " + std::to_string(attempt + 1) +
+                                       " of " + std::to_string(retries_ + 1) + ")");
+                },
+                op);
         });
     }
 
@@ -173,7 +176,8 @@ private:
         std::vector<double> v(bytes.size() / width);
         for (std::size_t k = 0; k < v.size(); ++k) {
             std::uint64_t u = 0;
-            for (std::size_t b = 0; b < width; ++b) u |= std::uint64_t(bytes[k * width + b]) << (8 * b);
+            for (std::size_t b = 0; b < width; ++b)
+                u |= std::uint64_t(bytes[k * width + b]) << (8 * b);
             if (width == 8) {
                 std::memcpy(&v[k], &u, 8);
             } else {

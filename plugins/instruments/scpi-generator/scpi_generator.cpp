@@ -17,7 +17,8 @@ class scpi_generator final : public exciter {
 public:
     explicit scpi_generator(const instrument_context& c)
         : uri_(c.settings.string("uri")),
-          label_(drivers::instrument_label(c.role.empty() ? "exciter" : c.role, "scpi-generator", uri_)),
+          label_(drivers::instrument_label(c.role.empty() ? "exciter" : c.role, "scpi-generator",
+                                           uri_)),
           host_(c.host),
           limits_(drivers::limits_from(c.settings)),
           scale_(c.settings.number("scale_mps2_per_v")),
@@ -58,7 +59,7 @@ public:
         if (!problem.empty())
             throw instrument_error(label_, "refused " + drivers::describe(e) + ": " + problem);
         const double volts_peak = e.acceleration_mps2 / scale_;
-        const double amplitude = unit_ == "vpp" ? 2 * volts_peak
+        const double amplitude = unit_ == "vpp"    ? 2 * volts_peak
                                  : unit_ == "vrms" ? volts_peak / std::sqrt(2.0)
                                                    : volts_peak;
         if (amplitude > max_amplitude_)
@@ -89,11 +90,14 @@ private:
     template <class Op>
     auto with_retries(const std::string& doing, Op&& op) -> decltype(op()) {
         return drivers::labelled(label_, doing, [&] {
-            return scpi::retry_transient(retries_, [&](const scpi::scpi_error& e, int attempt) {
-                host_->log_warning(label_ + ": " + doing + ": " + e.detail() + "; retrying (attempt " +
-                                   std::to_string(attempt + 1) + " of " +
-                                   std::to_string(retries_ + 1) + ")");
-            }, op);
+            return scpi::retry_transient(
+                retries_,
+                [&](const scpi::scpi_error& e, int attempt) {
+                    host_->log_warning(label_ + ": " + doing + ": " + e.detail() +
+                                       "; retrying (attempt " + std::to_string(attempt + 1) +
+                                       " of " + std::to_string(retries_ + 1) + ")");
+                },
+                op);
         });
     }
 

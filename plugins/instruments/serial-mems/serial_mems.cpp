@@ -25,8 +25,9 @@ public:
         rate_ = c.settings.number("sample_rate_hz");
         if (rate_ <= 0 && dut_) rate_ = dut_->sample_rate_hz;
         if (!(rate_ > 0))
-            throw instrument_error(label_, "no sample rate: set sample_rate_hz or the DUT file's "
-                                           "sample_rate_hz");
+            throw instrument_error(label_,
+                                   "no sample rate: set sample_rate_hz or the DUT file's "
+                                   "sample_rate_hz");
         drivers::labelled(label_, "configuration", [&] { stream_.emplace(uri_); });
     }
 
@@ -36,7 +37,7 @@ public:
         if (dut_) o << " of " << dut_->id << " (" << dut_->model << ")";
         o << ", own clock at " << rate_ << " Hz, "
           << (stream_->settings().format == serial::stream_format::framed ? "framed with CRC-16"
-                                                                            : "CSV lines")
+                                                                          : "CSV lines")
           << " on " << uri_;
         return o.str();
     }
@@ -77,7 +78,8 @@ public:
         // Until every frame of the duration has come or been seen lost; a pause longer than the
         // port's timeout ends the wait (the tail is then counted as dropped).
         while (samples.size() + lost() < expected_) {
-            const auto got = drivers::labelled(label_, "fetch", [&] { return stream_->poll(stall); });
+            const auto got =
+                drivers::labelled(label_, "fetch", [&] { return stream_->poll(stall); });
             if (got.empty()) break;
             samples.insert(samples.end(), got.begin(), got.end());
         }
@@ -88,13 +90,15 @@ public:
         if (samples.size() > expected_) samples.resize(expected_);
         const std::size_t dropped = expected_ - samples.size();
         if (dropped > 0) {
-            const double percent = 100.0 * static_cast<double>(dropped) / static_cast<double>(expected_);
+            const double percent =
+                100.0 * static_cast<double>(dropped) / static_cast<double>(expected_);
             std::ostringstream o;
             o << dropped << " of " << expected_ << " frames dropped (" << percent << " %; "
               << lost() << " seen lost in the stream, " << stream_->statistics().crc_errors
               << " CRC errors so far)";
             if (percent > max_dropped_percent_)
-                throw instrument_error(label_, "fetch: " + o.str() + ", above max_dropped_percent = " +
+                throw instrument_error(label_, "fetch: " + o.str() +
+                                                   ", above max_dropped_percent = " +
                                                    std::to_string(max_dropped_percent_));
             host_->log_warning(label_ + ": " + o.str());
         }
@@ -104,7 +108,8 @@ public:
         for (auto& axis : b.xyz) axis.reserve(samples.size());
         for (const auto& s : samples) {
             b.t.push_back(s.t);
-            for (int i = 0; i < 3; ++i) b.xyz[static_cast<std::size_t>(i)].push_back(s.xyz[static_cast<std::size_t>(i)]);
+            for (int i = 0; i < 3; ++i)
+                b.xyz[static_cast<std::size_t>(i)].push_back(s.xyz[static_cast<std::size_t>(i)]);
         }
         return b;
     }

@@ -1,13 +1,14 @@
 // Register maps as data: a map file read and checked (every problem of a bad file at once, at
 // its line), values encoded and decoded exactly with their scale and word order, set points
 // rounded toward zero when asked, and the typed reads and writes against the libmodbus server.
+#include "triaxcal/modbus/register_map.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 
-#include "triaxcal/modbus/register_map.hpp"
 #include "triaxcal/modbus/server.hpp"
 
 namespace fs = std::filesystem;
@@ -17,7 +18,8 @@ using namespace triaxcal::modbus;
 namespace {
 
 fs::path write_file(const std::string& name, const std::string& text) {
-    const fs::path p = fs::temp_directory_path() / ("triaxcal-map-" + std::to_string(::getpid()) + "-" + name);
+    const fs::path p =
+        fs::temp_directory_path() / ("triaxcal-map-" + std::to_string(::getpid()) + "-" + name);
     std::ofstream(p) << text;
     return p;
 }
@@ -39,7 +41,8 @@ fault_codes:
 )";
 
 TEST(RegisterMap, ReadsAFile) {
-    const register_map m = load_register_map(write_file("good.yaml", good_map).string(), {"status"});
+    const register_map m =
+        load_register_map(write_file("good.yaml", good_map).string(), {"status"});
     EXPECT_EQ(m.model, "test controller");
     EXPECT_EQ(m.words, word_order::little);
     const register_spec& f = m.at("frequency");
@@ -80,11 +83,13 @@ registers:
 TEST(RegisterMap, EncodesWithScaleAndWordOrder) {
     register_spec f{"frequency", register_table::holding, 2, value_type::u32, 1000, 2};
     // 70000 mHz = 0x00011170: low word first in "little" order.
-    EXPECT_EQ(encode_value(f, word_order::little, 70.0), (std::vector<std::uint16_t>{0x1170, 0x0001}));
+    EXPECT_EQ(encode_value(f, word_order::little, 70.0),
+              (std::vector<std::uint16_t>{0x1170, 0x0001}));
     EXPECT_EQ(encode_value(f, word_order::big, 70.0), (std::vector<std::uint16_t>{0x0001, 0x1170}));
     EXPECT_EQ(decode_value(f, word_order::little, {0x1170, 0x0001}), 70.0);
     register_spec t{"offset", register_table::holding, 6, value_type::i16, 100, 1};
-    EXPECT_EQ(encode_value(t, word_order::big, -1.25), (std::vector<std::uint16_t>{0xFF83}));  // -125
+    EXPECT_EQ(encode_value(t, word_order::big, -1.25),
+              (std::vector<std::uint16_t>{0xFF83}));  // -125
     EXPECT_EQ(decode_value(t, word_order::big, {0xFF83}), -1.25);
     EXPECT_THROW(encode_value(t, word_order::big, 400.0), error);  // 40000 does not fit i16
     EXPECT_THROW(encode_value(f, word_order::big, -1.0), error);   // negative in u32

@@ -1,12 +1,13 @@
 // SCPI command tables as data: a table read and checked, placeholders filled with numbers that
 // read back exactly, unknown commands and missing values refused naming the file.
+#include "triaxcal/scpi/command_table.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
 #include "triaxcal/error.hpp"
-#include "triaxcal/scpi/command_table.hpp"
 
 namespace fs = std::filesystem;
 using namespace triaxcal;
@@ -14,7 +15,8 @@ using namespace triaxcal;
 namespace {
 
 fs::path write_file(const std::string& name, const std::string& text) {
-    const fs::path p = fs::temp_directory_path() / ("triaxcal-table-" + std::to_string(::getpid()) + "-" + name);
+    const fs::path p =
+        fs::temp_directory_path() / ("triaxcal-table-" + std::to_string(::getpid()) + "-" + name);
     std::ofstream(p) << text;
     return p;
 }

@@ -39,13 +39,17 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(
         // Modbus request 30 falls in the first mounting's sweep; the client's timeout is 1 s.
         transient_case{"ModbusDrop", {"--fault", "modbus-drop@30"}, "connection lost"},
-        transient_case{"ModbusLate", {"--fault", "modbus-late@30", "--late-ms", "1500"},
+        transient_case{"ModbusLate",
+                       {"--fault", "modbus-late@30", "--late-ms", "1500"},
                        "no reply within 1000 ms"},
-        transient_case{"ModbusBusy", {"--fault", "modbus-exception=6@30"},
+        transient_case{"ModbusBusy",
+                       {"--fault", "modbus-exception=6@30"},
                        "Modbus exception 0x06 (server device busy)"},
         // SCPI query 10 is an acquisition's SYST:ERR?; the digitizer's timeout is 2 s.
-        transient_case{"ScpiDrop", {"--fault", "scpi-drop@10"}, "connection closed by the instrument"},
-        transient_case{"ScpiLate", {"--fault", "scpi-late@10", "--late-ms", "2500"},
+        transient_case{
+            "ScpiDrop", {"--fault", "scpi-drop@10"}, "connection closed by the instrument"},
+        transient_case{"ScpiLate",
+                       {"--fault", "scpi-late@10", "--late-ms", "2500"},
                        "no complete reply within 2000 ms"}),
     [](const auto& info) { return std::string(info.param.name); });
 
@@ -69,7 +73,8 @@ TEST(EmulatedBench, PersistentDigitizerFaultStopsTheRunSafely) {
     // three attempts fail, and eight acquisitions were taken.
     const emulated_run r = run_method3({"--fault", "scpi-drop:always@40"});
     expect_safe_stop(r, 8);
-    EXPECT_NE(r.host.err.find("error: daq (scpi-digitizer, scpi+tcp://127.0.0.1:"), std::string::npos)
+    EXPECT_NE(r.host.err.find("error: daq (scpi-digitizer, scpi+tcp://127.0.0.1:"),
+              std::string::npos)
         << r.host.err;
     EXPECT_NE(r.host.err.find("connection closed by the instrument"), std::string::npos);
 }
@@ -135,7 +140,8 @@ TEST(EmulatedBench, TooManyCorruptedFramesFailTheAcquisition) {
     // 5 % corrupted is far above max_dropped_percent = 1: the first acquisition fails.
     const emulated_run r = run_method3({"--corrupt-frames", "0.05"});
     expect_safe_stop(r, 0);
-    EXPECT_NE(r.host.err.find("error: dut (serial-mems, serial://"), std::string::npos) << r.host.err;
+    EXPECT_NE(r.host.err.find("error: dut (serial-mems, serial://"), std::string::npos)
+        << r.host.err;
     EXPECT_NE(r.host.err.find("above max_dropped_percent"), std::string::npos);
 }
 

@@ -28,9 +28,19 @@ protected:
     /// mbpoll once (-1) in PDU addressing (-0) against unit 1; `type` as mbpoll's -t.
     finished run(const std::string& type, int address, int count,
                  const std::vector<std::string>& values = {}) {
-        std::vector<std::string> argv{mbpoll_program(), "-m", "tcp", "-a", "1", "-p",
-                                      std::to_string(bench.modbus_port()), "-0", "-1", "-t", type,
-                                      "-r", std::to_string(address)};
+        std::vector<std::string> argv{mbpoll_program(),
+                                      "-m",
+                                      "tcp",
+                                      "-a",
+                                      "1",
+                                      "-p",
+                                      std::to_string(bench.modbus_port()),
+                                      "-0",
+                                      "-1",
+                                      "-t",
+                                      type,
+                                      "-r",
+                                      std::to_string(address)};
         if (type.find(":int") != std::string::npos || type.find(":float") != std::string::npos)
             argv.push_back("-B");  // 32-bit values high word first, as the map says
         if (values.empty()) {
@@ -52,7 +62,9 @@ protected:
         EXPECT_EQ(values.size(), static_cast<std::size_t>(count)) << f.out;
         return values;
     }
-    double read_one(const std::string& type, int address) { return read(type, address, 1)[address]; }
+    double read_one(const std::string& type, int address) {
+        return read(type, address, 1)[address];
+    }
 
     void write(const std::string& type, int address, const std::string& value) {
         const finished f = run(type, address, 1, {value});
@@ -89,12 +101,12 @@ TEST_F(MbpollPeer, ReadsTheDocumentedIdentityAndState) {
 }
 
 TEST_F(MbpollPeer, WritesASetPointAndTheControllerRunsIt) {
-    write("4:int", 2, "2000");    // frequency 2 Hz in mHz
-    write("4:float", 4, "1.5");   // amplitude 1.5 m/s^2
-    write("4", 6, "20");          // ramp 2.0 s
+    write("4:int", 2, "2000");   // frequency 2 Hz in mHz
+    write("4:float", 4, "1.5");  // amplitude 1.5 m/s^2
+    write("4", 6, "20");         // ramp 2.0 s
     EXPECT_EQ(read_one("4:int", 2), 2000);
     EXPECT_DOUBLE_EQ(read_one("4:float", 4), 1.5);  // 1.5 is exact in binary32
-    write("4", 0, "1");           // enable
+    write("4", 0, "1");                             // enable
     // Reading the status waits out the ramp (the emulator's clock): at level, one start.
     EXPECT_EQ(read_one("3", 0), 2);
     EXPECT_EQ(read_one("3", 3), 1);
@@ -105,8 +117,8 @@ TEST_F(MbpollPeer, WritesASetPointAndTheControllerRunsIt) {
 TEST_F(MbpollPeer, TurnsTheStage) {
     write("4:float", 200, "135");
     write("4", 202, "1");
-    EXPECT_EQ(read_one("3", 200), 0);                  // in position once the move is waited out
-    EXPECT_DOUBLE_EQ(read_one("3:float", 201), 135.0); // actual alpha
+    EXPECT_EQ(read_one("3", 200), 0);                   // in position once the move is waited out
+    EXPECT_DOUBLE_EQ(read_one("3:float", 201), 135.0);  // actual alpha
 }
 
 TEST_F(MbpollPeer, AddressOutsideTheMapIsAnException) {

@@ -24,8 +24,12 @@ void expect_compatible(const nlohmann::json& a, const nlohmann::json& b) {
         ASSERT_TRUE(pb["uncertainty"].is_object()) << "emulated run has no uncertainty";
         for (int i = 0; i < 3; ++i) {
             const double x1 = pa["sensitivity"][i][i], x2 = pb["sensitivity"][i][i];
-            const double u1 = pa["uncertainty"]["main"][axes[i]]["relative_standard"].get<double>() * std::abs(x1);
-            const double u2 = pb["uncertainty"]["main"][axes[i]]["relative_standard"].get<double>() * std::abs(x2);
+            const double u1 =
+                pa["uncertainty"]["main"][axes[i]]["relative_standard"].get<double>() *
+                std::abs(x1);
+            const double u2 =
+                pb["uncertainty"]["main"][axes[i]]["relative_standard"].get<double>() *
+                std::abs(x2);
             // E_n with expanded uncertainties U = 2u (k = 2): compatible when |E_n| <= 1. The
             // two benches draw the same noise; they differ in the phase the acquisitions start
             // at (the emulator's clock skips the host's settle waits) and in the transport
@@ -73,8 +77,8 @@ TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
     expect_compatible(reference, results(emu.out));
     expect_compare(dir / "sim", emu.out, 15);
     const std::string recordset = read_text(emu.out / "recordset.yaml");
-    for (const char* device : {"benchsim SC-100", "benchsim RS-360", "benchsim TH-20",
-                               "DIG-4", "LDV-0001", "framed with CRC-16"})
+    for (const char* device : {"benchsim SC-100", "benchsim RS-360", "benchsim TH-20", "DIG-4",
+                               "LDV-0001", "framed with CRC-16"})
         EXPECT_NE(recordset.find(device), std::string::npos) << device;
 
     // The function generator driving the amplifier, the other exciter of the emulator.
@@ -82,7 +86,8 @@ TEST(EmulatedBench, MethodThreeAgreesWithTheInProcessSimulator) {
     ASSERT_EQ(gen.host.code, 0) << gen.host.out << gen.host.err << gen.emulator_err;
     expect_compatible(reference, results(gen.out));
     expect_compare(dir / "sim", gen.out, 15);
-    EXPECT_NE(read_text(gen.out / "recordset.yaml").find("33500-style generator"), std::string::npos);
+    EXPECT_NE(read_text(gen.out / "recordset.yaml").find("33500-style generator"),
+              std::string::npos);
 }
 
 TEST(EmulatedBench, AnalogDutThroughTheDigitizerAgreesWithTheInProcessSimulator) {

@@ -10,8 +10,8 @@ namespace triaxcal::emulated {
 namespace {
 
 TEST(EmulatedBench, StageRefusesAnAxisMounting) {
-    const emulated_run r = run_procedure({}, source("procedures/method1-axis.yaml"), "emulated.yaml",
-                                         own_clock_dut);
+    const emulated_run r =
+        run_procedure({}, source("procedures/method1-axis.yaml"), "emulated.yaml", own_clock_dut);
     EXPECT_EQ(r.host.code, 4) << r.host.err;
     EXPECT_NE(r.host.err.find("error: positioner (modbus-positioner, modbus+tcp://127.0.0.1:"),
               std::string::npos)

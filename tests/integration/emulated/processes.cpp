@@ -20,7 +20,9 @@ namespace triaxcal::emulated {
 
 namespace {
 using clock = std::chrono::steady_clock;
-double since(clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); }
+double since(clock::time_point t) {
+    return std::chrono::duration<double>(clock::now() - t).count();
+}
 
 std::string replace_all(std::string s, const std::string& from, const std::string& to) {
     for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
@@ -29,14 +31,18 @@ std::string replace_all(std::string s, const std::string& from, const std::strin
 }
 }  // namespace
 
-std::string source(const std::string& relative) { return std::string(TRIAXCAL_SOURCE_DIR) + "/" + relative; }
-std::string program(const std::string& name) { return std::string(TRIAXCAL_BINARY_DIR) + "/bin/" + name; }
+std::string source(const std::string& relative) {
+    return std::string(TRIAXCAL_SOURCE_DIR) + "/" + relative;
+}
+std::string program(const std::string& name) {
+    return std::string(TRIAXCAL_BINARY_DIR) + "/bin/" + name;
+}
 
 fs::path fresh_dir(const std::string& name) {
     static std::atomic<int> counter{0};
-    const fs::path d = fs::temp_directory_path() /
-                       ("triaxcal-emulated-" + name + "-" + std::to_string(::getpid()) + "-" +
-                        std::to_string(counter++));
+    const fs::path d =
+        fs::temp_directory_path() / ("triaxcal-emulated-" + name + "-" +
+                                     std::to_string(::getpid()) + "-" + std::to_string(counter++));
     fs::remove_all(d);
     fs::create_directories(d);
     return d;
@@ -109,9 +115,15 @@ finished run_program(const std::vector<std::string>& argv, double timeout_s) {
 emulator::emulator(const std::vector<std::string>& args, const std::string& dut) {
     dir_ = fresh_dir("emulator");
     link_ = (dir_ / "mems.tty").string();
-    std::vector<std::string> argv{program("triaxcal-benchsim"), "--dut", source(dut),
-                                  "--modbus-port", "0", "--scpi-port", "0",
-                                  "--serial-link", link_};
+    std::vector<std::string> argv{program("triaxcal-benchsim"),
+                                  "--dut",
+                                  source(dut),
+                                  "--modbus-port",
+                                  "0",
+                                  "--scpi-port",
+                                  "0",
+                                  "--serial-link",
+                                  link_};
     argv.insert(argv.end(), args.begin(), args.end());
     process_.emplace(argv, dir_ / "emulator.out", dir_ / "emulator.err");
     const auto start = clock::now();

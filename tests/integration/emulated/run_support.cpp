@@ -5,10 +5,18 @@
 namespace triaxcal::emulated {
 
 std::vector<std::string> method3_command(const fs::path& bench, const fs::path& out) {
-    return {program("triaxcal"), "run",   source("procedures/method3-matrix.yaml"),
-            "--bench",           bench,   "--dut",
-            source(own_clock_dut), "--out", out.string(),
-            "--seed",            "1",     "--yes",
+    return {program("triaxcal"),
+            "run",
+            source("procedures/method3-matrix.yaml"),
+            "--bench",
+            bench,
+            "--dut",
+            source(own_clock_dut),
+            "--out",
+            out.string(),
+            "--seed",
+            "1",
+            "--yes",
             "--quiet"};
 }
 
@@ -24,16 +32,17 @@ emulated_run run_method3(const std::vector<std::string>& emulator_args, double t
     return r;
 }
 
-emulated_run run_procedure(const std::vector<std::string>& emulator_args, const std::string& procedure,
-                           const std::string& bench, const std::string& dut, double timeout_s) {
+emulated_run run_procedure(const std::vector<std::string>& emulator_args,
+                           const std::string& procedure, const std::string& bench,
+                           const std::string& dut, double timeout_s) {
     emulator e(emulator_args, dut);
     const fs::path dir = fresh_dir("procedure");
     emulated_run r;
     r.out = dir / "run";
-    r.host = run_program({program("triaxcal"), "run", procedure, "--bench",
-                          e.bench_file(dir, bench).string(), "--dut", source(dut), "--out",
-                          r.out.string(), "--seed", "1", "--yes", "--quiet"},
-                         timeout_s);
+    r.host = run_program(
+        {program("triaxcal"), "run", procedure, "--bench", e.bench_file(dir, bench).string(),
+         "--dut", source(dut), "--out", r.out.string(), "--seed", "1", "--yes", "--quiet"},
+        timeout_s);
     e.stop();
     r.emulator_err = e.stderr_text();
     return r;

@@ -2,7 +2,6 @@
 // A Method-3 run of the shipped procedure against a fresh emulator, and what the tests read
 // back from its output directory.
 #include <nlohmann/json.hpp>
-
 #include <string>
 #include <vector>
 
@@ -13,9 +12,9 @@ namespace triaxcal::emulated {
 inline constexpr const char* own_clock_dut = "examples/duts/mems-own-clock.yaml";
 
 struct emulated_run {
-    finished host;              ///< the triaxcal process
-    fs::path out;               ///< its output directory
-    std::string emulator_err;   ///< the emulator's standard error after SIGTERM
+    finished host;             ///< the triaxcal process
+    fs::path out;              ///< its output directory
+    std::string emulator_err;  ///< the emulator's standard error after SIGTERM
 };
 
 /// The triaxcal command line running procedures/method3-matrix.yaml on `bench` into `out`.
@@ -27,8 +26,9 @@ emulated_run run_method3(const std::vector<std::string>& emulator_args, double t
 
 /// Starts an emulator serving `dut` with `emulator_args`, runs `procedure` (a path) on
 /// examples/benches/`bench` over it with that DUT, stops the emulator.
-emulated_run run_procedure(const std::vector<std::string>& emulator_args, const std::string& procedure,
-                           const std::string& bench, const std::string& dut, double timeout_s = 120);
+emulated_run run_procedure(const std::vector<std::string>& emulator_args,
+                           const std::string& procedure, const std::string& bench,
+                           const std::string& dut, double timeout_s = 120);
 
 /// Records kept in a run's directory (reference files on disk).
 int records_on_disk(const fs::path& run);

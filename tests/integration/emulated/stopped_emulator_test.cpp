@@ -3,7 +3,6 @@
 // ends within a bounded time with exit code 4, naming an instrument, with the bench closed and
 // the records taken so far kept.
 #include <gtest/gtest.h>
-
 #include <signal.h>
 
 #include <chrono>
@@ -44,9 +43,9 @@ stopped_run stop_emulator_mid_run(int sig, int records) {
 }
 
 bool names_an_instrument(const std::string& err) {
-    for (const char* who : {"error: exciter (modbus-exciter", "error: daq (scpi-digitizer",
-                            "error: dut (serial-mems", "error: positioner (modbus-positioner",
-                            "error: environment (modbus-environment"})
+    for (const char* who :
+         {"error: exciter (modbus-exciter", "error: daq (scpi-digitizer", "error: dut (serial-mems",
+          "error: positioner (modbus-positioner", "error: environment (modbus-environment"})
         if (err.find(who) != std::string::npos) return true;
     return false;
 }

@@ -35,14 +35,15 @@ constexpr double rate_hz = 400;
 /// Sample k of the test stream: times on the sensor's clock, values exact in binary64.
 serial::stream_sample sample(std::size_t k) {
     const double t = 0.25 + static_cast<double>(k) / rate_hz;
-    return {t, {std::sin(t), -0.5 * static_cast<double>(k), 9.80665 + 1e-3 * static_cast<double>(k)}};
+    return {t,
+            {std::sin(t), -0.5 * static_cast<double>(k), 9.80665 + 1e-3 * static_cast<double>(k)}};
 }
 
 class SerialMems : public ::testing::Test {
 protected:
     void SetUp() override {
         registry_.emplace(std::vector<fs::path>{fs::path(TRIAXCAL_BINARY_DIR) /
-                                                 TRIAXCAL_PLUGIN_SUBDIR / "serial-mems"});
+                                                TRIAXCAL_PLUGIN_SUBDIR / "serial-mems"});
         dut_.id = "MEMS-TEST";
         dut_.model = "test MEMS";
         dut_.sample_rate_hz = rate_hz;
@@ -74,9 +75,8 @@ protected:
             if (!skip(k)) bytes.insert(bytes.end(), frame.begin(), frame.end());
         }
         if (writer_.joinable()) writer_.join();
-        writer_ = std::thread([this, bytes = std::move(bytes)] {
-            pty_.write_all(bytes, std::chrono::seconds(10));
-        });
+        writer_ = std::thread(
+            [this, bytes = std::move(bytes)] { pty_.write_all(bytes, std::chrono::seconds(10)); });
     }
     void stream(std::size_t first, std::size_t count) {
         stream(first, count, [](std::size_t) { return false; });
@@ -136,7 +136,8 @@ TEST_F(SerialMems, CountsLostFramesAndWarnsBelowTheThreshold) {
     ASSERT_EQ(b.t.size(), 996u);
     EXPECT_EQ(b.t[100], sample(103).t);  // resynchronised after the gap
     ASSERT_EQ(host_.warnings.size(), 1u);
-    EXPECT_NE(host_.warnings[0].find("4 of 1000 frames dropped"), std::string::npos) << host_.warnings[0];
+    EXPECT_NE(host_.warnings[0].find("4 of 1000 frames dropped"), std::string::npos)
+        << host_.warnings[0];
 }
 
 TEST_F(SerialMems, FailsAboveTheThresholdNamingTheInstrument) {
@@ -147,7 +148,8 @@ TEST_F(SerialMems, FailsAboveTheThresholdNamingTheInstrument) {
         FAIL() << "2 % dropped frames accepted";
     } catch (const instrument_error& e) {
         EXPECT_EQ(e.instrument(), "dut (serial-mems, " + uri_ + ")");
-        EXPECT_NE(std::string(e.what()).find("20 of 1000 frames dropped"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("20 of 1000 frames dropped"), std::string::npos)
+            << e.what();
         EXPECT_NE(std::string(e.what()).find("above max_dropped_percent"), std::string::npos);
     }
 }
@@ -159,7 +161,8 @@ TEST_F(SerialMems, SilentLinkEndsInTheTimeout) {
         reader_->fetch();
         FAIL() << "no samples accepted";
     } catch (const instrument_error& e) {
-        EXPECT_NE(std::string(e.what()).find("no samples within 300 ms"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("no samples within 300 ms"), std::string::npos)
+            << e.what();
     }
     // timeout_ms = 300 in the URI: the wait is that long, give or take the scheduler.
     EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(2));

@@ -96,7 +96,8 @@ inline std::string limit_problem(const exciter_limits& l, const excitation& e) {
         o << "displacement amplitude " << a / (w * w) << " m beyond half the stroke "
           << l.stroke_m / 2 << " m (limit.stroke_m)";
     else if (a / w > l.velocity_mps * slack)
-        o << "velocity " << a / w << " m/s beyond " << l.velocity_mps << " m/s (limit.velocity_mps)";
+        o << "velocity " << a / w << " m/s beyond " << l.velocity_mps
+          << " m/s (limit.velocity_mps)";
     else if (a > l.acceleration_mps2 * slack)
         o << "acceleration beyond " << l.acceleration_mps2 << " m/s^2 (limit.acceleration_mps2)";
     return o.str();
