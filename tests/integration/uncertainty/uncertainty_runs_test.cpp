@@ -105,6 +105,24 @@ TEST(uncertainty_runs, matrix_lsq_points_carry_noise_offset_and_covariance) {
     const auto again = read_json(out / "results.json");
     for (std::size_t k = 0; k < j["points"].size(); ++k)
         EXPECT_EQ(again["points"][k]["uncertainty"]["main"], j["points"][k]["uncertainty"]["main"]);
+    // With another budget (Table 1's Method 3 rows) and Monte Carlo, offline.
+    const auto out2 = temp_dir("unc-m3-analyze-table1");
+    const auto r2 = triaxcal_cli({"analyze", dir.string(), "--out", out2.string(), "--budget",
+                                  source("examples/budgets/demilia2018-table1.yaml"), "--monte-carlo"});
+    ASSERT_EQ(r2.code, 0) << r2.err;
+    const auto t1 = read_json(out2 / "results.json");
+    for (const auto& p : t1["points"]) {
+        ASSERT_NE(row(p, "reproducibility"), nullptr);      // a Table 1 row, not a sim-bench one
+        EXPECT_EQ(row(p, "bench transverse motion") != nullptr, true);
+        // Through the MEMS's fit, not Table 1's AC-only model: the offset effect comes from the data
+        // (≈ 0 for x: the positions separate q_x from S_xx), and a common θ error moves S_xx
+        // by cot θ (the gravity rows, far more precise than the AC rows, dominate the fit), not
+        // tan θ: 0.43 % instead of 0.21 %. Hence u_c(S_xx) ≈ 1.41 %, not Table 1's 1.48 %.
+        EXPECT_GT((*row(p, "angle θ"))["axes"]["x"]["relative_standard"].get<double>(), 0.004);
+        EXPECT_LT((*row(p, "offset effect"))["axes"]["x"]["relative_standard"].get<double>(), 1e-4);
+        EXPECT_NEAR(p["uncertainty"]["main"]["x"]["relative_standard"].get<double>(), 0.0141, 0.0003);
+        EXPECT_GT(p["uncertainty"]["monte_carlo"]["trials"].get<double>(), 0);
+    }
 }
 
 // E_n between two methods on the same DUT: compatible; a result shifted by 10 % is not.
@@ -230,6 +248,9 @@ TEST(uncertainty_runs, budget_command_prints_table1_as_json) {
     EXPECT_TRUE(alpha);
     const auto table = triaxcal_cli({"budget", source("examples/budgets/demilia2018-table1.yaml"), "--method", "tilted-clamp"});
     EXPECT_NE(table.out.find("combined u_c (%):    x 2.5"), std::string::npos) << table.out;
+    const auto valid = triaxcal_cli({"validate", source("examples/budgets/demilia2018-table1.yaml")});
+    EXPECT_EQ(valid.code, 0) << valid.err;
+    EXPECT_NE(valid.out.find("valid budget"), std::string::npos) << valid.out;
     const auto bad = triaxcal_cli({"budget", source("examples/budgets/demilia2018-table1.yaml"), "--method", "single-axis"});
     EXPECT_EQ(bad.code, 4);
     EXPECT_NE(bad.err.find("axis-by-axis, matrix-lsq, tilted-clamp"), std::string::npos) << bad.err;
