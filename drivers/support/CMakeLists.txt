@@ -9,5 +9,5 @@ target_include_directories(triaxcal_instrument_support INTERFACE
 target_link_libraries(triaxcal_instrument_support INTERFACE triaxcal_sdk Boost::headers ${CMAKE_DL_LIBS})
 install(TARGETS triaxcal_instrument_support EXPORT triaxcal-targets)
 set_target_properties(triaxcal_instrument_support PROPERTIES EXPORT_NAME instrument_support)
-install(FILES include/triaxcal/drivers/instrument_support.hpp
+install(FILES include/triaxcal/drivers/instrument_support.hpp include/triaxcal/drivers/scpi_instrument.hpp include/triaxcal/drivers/modbus_instrument.hpp
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/triaxcal/drivers)

@@ -4,6 +4,7 @@
 #include <optional>
 
 #include "triaxcal/drivers/instrument_support.hpp"
+#include "triaxcal/drivers/modbus_instrument.hpp"
 #include "triaxcal/modbus/client.hpp"
 #include "triaxcal/modbus/register_map.hpp"
 #include "triaxcal/plugin.hpp"
@@ -25,10 +26,7 @@ public:
                 throw error(map_.file + ": needs a temperature or a humidity register");
             client_.emplace(uri_);
             if (host_)
-                client_->set_retry_observer([this](const modbus::modbus_error& e, int attempt) {
-                    host_->log_warning(label_ + ": " + e.detail() + "; retrying (attempt " +
-                                       std::to_string(attempt + 1) + ")");
-                });
+                client_->set_retry_observer(drivers::log_modbus_retries(*host_, label_));
         });
     }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "triaxcal/drivers/instrument_support.hpp"
+#include "triaxcal/drivers/modbus_instrument.hpp"
 #include "triaxcal/modbus/client.hpp"
 #include "triaxcal/modbus/register_map.hpp"
 #include "triaxcal/plugin.hpp"
@@ -46,10 +47,7 @@ public:
                     .string(),
                 {"target_alpha", "move", "status"});
             client_.emplace(uri_);
-            client_->set_retry_observer([this](const modbus::modbus_error& e, int attempt) {
-                host_->log_warning(label_ + ": " + e.detail() + "; retrying (attempt " +
-                                   std::to_string(attempt + 1) + ")");
-            });
+            client_->set_retry_observer(drivers::log_modbus_retries(*host_, label_));
         });
     }
 

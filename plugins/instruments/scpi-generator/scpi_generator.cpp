@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "triaxcal/drivers/instrument_support.hpp"
+#include "triaxcal/drivers/scpi_instrument.hpp"
 #include "triaxcal/plugin.hpp"
 #include "triaxcal/scpi/client.hpp"
 #include "triaxcal/scpi/command_table.hpp"
@@ -89,21 +90,11 @@ public:
 private:
     template <class Op>
     auto with_retries(const std::string& doing, Op&& op) -> decltype(op()) {
-        return drivers::labelled(label_, doing, [&] {
-            return scpi::retry_transient(
-                retries_,
-                [&](const scpi::scpi_error& e, int attempt) {
-                    host_->log_warning(label_ + ": " + doing + ": " + e.detail() +
-                                       "; retrying (attempt " + std::to_string(attempt + 1) +
-                                       " of " + std::to_string(retries_ + 1) + ")");
-                },
-                op);
-        });
+        return drivers::scpi_retried(label_, *host_, retries_, doing, std::forward<Op>(op));
     }
 
     void send(const std::string& name, const std::map<std::string, double>& values) {
-        for (const std::string& line : table_.expand(name, values))
-            with_retries(line, [&] { client_->send_checked(line); });
+        drivers::send_scpi_command(*client_, table_, label_, *host_, retries_, name, values);
     }
 
     /// Output on or off, the soft ramp waited on the bench clock, then *OPC? (wall clock bound).
