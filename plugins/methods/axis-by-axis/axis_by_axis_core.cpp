@@ -199,22 +199,12 @@ bool axis_by_axis_updater::update(std::size_t k, const record_amplitudes& change
 void estimate_for_host(std::span<const record_amplitudes> amplitudes,
                        std::span<const mounting> mountings, const record_set_header& header,
                        double frequency_hz, axis_by_axis_estimate& out) {
-    const record_perturbation hint = current_record_perturbation();
-    if (estimating_for_results() || hint.scope == 0) {
-        estimate_axis_by_axis(amplitudes, mountings, header, frequency_hz, out);
-        return;
-    }
     thread_local axis_by_axis_updater updater;
     thread_local std::uint64_t updater_scope = 0;
-    if (!hint.base && hint.scope == updater_scope && amplitudes.size() == updater.records() &&
-        hint.changed < amplitudes.size() && updater.update(hint.changed, amplitudes[hint.changed], out))
+    if (estimate_through_updater(updater, updater_scope, amplitudes, [&] {
+            updater.set_base(amplitudes, mountings, header, frequency_hz, out);
+        }, out))
         return;
-    if (hint.base) {
-        updater_scope = 0;
-        updater.set_base(amplitudes, mountings, header, frequency_hz, out);
-        updater_scope = hint.scope;
-        return;
-    }
     estimate_axis_by_axis(amplitudes, mountings, header, frequency_hz, out);
 }
 

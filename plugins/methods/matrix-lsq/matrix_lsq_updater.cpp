@@ -153,19 +153,12 @@ void estimate_for_host(std::span<const record_amplitudes> amplitudes,
         estimate_matrix_lsq(amplitudes, mountings, header, frequency_hz, options, out, lsq_detail::full);
         return;
     }
-    const record_perturbation hint = current_record_perturbation();
     thread_local matrix_lsq_updater updater;
     thread_local std::uint64_t updater_scope = 0;
-    if (hint.scope != 0 && !hint.base && hint.scope == updater_scope &&
-        amplitudes.size() == updater.records() && hint.changed < amplitudes.size() &&
-        updater.update(hint.changed, amplitudes[hint.changed], out))
+    if (estimate_through_updater(updater, updater_scope, amplitudes, [&] {
+            updater.set_base(amplitudes, mountings, header, frequency_hz, options, out);
+        }, out))
         return;
-    if (hint.scope != 0 && hint.base) {
-        updater_scope = 0;
-        updater.set_base(amplitudes, mountings, header, frequency_hz, options, out);
-        updater_scope = hint.scope;
-        return;
-    }
     estimate_matrix_lsq(amplitudes, mountings, header, frequency_hz, options, out,
                         lsq_detail::values);
 }

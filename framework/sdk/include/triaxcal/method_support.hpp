@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -108,6 +109,20 @@ private:
     record_perturbation enclosing_;
 };
 
+/// The one dispatch of an estimator that keeps a one-record updater (axis-by-axis,
+/// tilted-clamp, matrix-lsq): inside the host's record_perturbation_scope, the base call sets
+/// the updater's base (`set_base()`, which also estimates into the output) and each later call
+/// is served by `updater.update(changed, amplitudes[changed], out)`. Returns false — estimate
+/// in full — outside any scope, while the results are being made, for a base from another
+/// scope (`updater_scope`, the scope the base was set in; keep it beside the updater, both
+/// thread_local), for a different number of records, or when the updater refuses.
+/// Updater: `std::size_t records() const` and `bool update(std::size_t, const
+/// record_amplitudes&, Estimate&)`.
+template <class Updater, class SetBase, class Estimate>
+bool estimate_through_updater(Updater& updater, std::uint64_t& updater_scope,
+                              std::span<const record_amplitudes> amplitudes, SetBase&& set_base,
+                              Estimate& out);
+
 /// Whether the estimate call being made on this thread is the one results are reported from (the
 /// default method::analyze()): then point_estimate's fit statistics and covariance are read and
 /// must be filled. Every other call — the host's derivatives and Monte Carlo trials — reads the
@@ -133,5 +148,22 @@ struct signed_polar {
     double phase_deg = 0;   ///< arg(s·sign), degrees, in (−90, 90]
 };
 TRIAXCAL_API signed_polar to_signed_polar(complex s);
+
+template <class Updater, class SetBase, class Estimate>
+bool estimate_through_updater(Updater& updater, std::uint64_t& updater_scope,
+                              std::span<const record_amplitudes> amplitudes, SetBase&& set_base,
+                              Estimate& out) {
+    const record_perturbation hint = current_record_perturbation();
+    if (hint.scope == 0 || estimating_for_results()) return false;
+    if (hint.base) {
+        updater_scope = 0;  // a throwing set_base leaves no base to update
+        set_base();
+        updater_scope = hint.scope;
+        return true;
+    }
+    return hint.scope == updater_scope && amplitudes.size() == updater.records() &&
+           hint.changed < amplitudes.size() &&
+           updater.update(hint.changed, amplitudes[hint.changed], out);
+}
 
 }  // namespace triaxcal

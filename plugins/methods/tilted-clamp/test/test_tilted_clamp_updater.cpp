@@ -1,141 +1,75 @@
 // The tilted-clamp updater: an estimate with one record changed, from the base records' sums
 // (what the host's record-by-record differentiation asks for), against the full estimate of the
 // changed records; and the host path (estimate_for_host) following the record_perturbation the
-// host declares.
+// host declares. The checks are the shared ones of updater_checks.hpp.
 #include <gtest/gtest.h>
 
-#include <algorithm>
-#include <cmath>
 #include <random>
 
-#include "tilted_clamp_core.hpp"
 #include "synthetic_records.hpp"
-#include "triaxcal/method_support.hpp"
+#include "tilted_clamp_core.hpp"
+#include "updater_checks.hpp"
 
 namespace triaxcal::methods {
 namespace {
 
 using testing::mems_truth;
 using testing::piezo_truth;
-using testing::synthetic_amplitudes;
+using testing::record_group;
 
-struct group {
-    std::vector<record_amplitudes> amplitudes;
-    std::vector<mounting> mountings;
-    record_set_header header;
+struct traits {
+    using estimate = tilted_clamp_estimate;
+    using updater = tilted_clamp_updater;
+    static void full(std::span<const record_amplitudes> a, std::span<const mounting> m,
+                     const record_set_header& h, double f, estimate& out) {
+        estimate_tilted_clamp(a, m, h, f, out);
+    }
+    static void host(std::span<const record_amplitudes> a, std::span<const mounting> m,
+                     const record_set_header& h, double f, estimate& out) {
+        estimate_for_host(a, m, h, f, out);
+    }
+    static void expect_same(const estimate& a, const estimate& b, double tolerance) {
+        EXPECT_EQ(a.phase_determined, b.phase_determined);
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_NEAR(a.main[i].real(), b.main[i].real(), tolerance) << i;
+            EXPECT_NEAR(a.main[i].imag(), b.main[i].imag(), tolerance) << i;
+        }
+    }
 };
 
 /// The inclined clamp (θ = 35°, α = 45°) `records` times, noisy (σ = 0.02, 10⁴ samples).
-group noisy_group(dut_truth truth, int records, std::uint64_t seed) {
+record_group noisy_group(dut_truth truth, int records, std::uint64_t seed) {
     truth.noise_rms = 0.02;
-    group g;
+    record_group g;
     g.header = testing::header_for(truth, 1.0);
     std::mt19937_64 rng(seed);
     const mounting clamp = clamp_mounting(35, 45);
     for (int r = 0; r < records; ++r) {
-        g.amplitudes.push_back(synthetic_amplitudes(truth, clamp, 2.0, {}, 10000, &rng));
+        g.amplitudes.push_back(testing::synthetic_amplitudes(
+            truth, clamp, testing::updater_frequency_hz, {}, 10000, &rng));
         g.mountings.push_back(clamp);
     }
     return g;
-}
-
-void expect_same_parameters(const tilted_clamp_estimate& a, const tilted_clamp_estimate& b,
-                            double tolerance) {
-    EXPECT_EQ(a.phase_determined, b.phase_determined);
-    for (int i = 0; i < 3; ++i) {
-        EXPECT_NEAR(a.main[i].real(), b.main[i].real(), tolerance) << i;
-        EXPECT_NEAR(a.main[i].imag(), b.main[i].imag(), tolerance) << i;
-    }
-}
-
-/// The perturbations the host's difference quotients make to one record, 10³ times as large.
-std::vector<record_amplitudes> perturbed(const record_amplitudes& a) {
-    std::vector<record_amplitudes> out;
-    const double h = 1e-3 * std::abs(a.reference_accel);
-    for (const complex d : {complex(h, 0), complex(0, -h)}) {
-        out.push_back(a);
-        out.back().reference_accel += d;
-    }
-    for (int i = 0; i < 3; ++i) {
-        const double v = 1e-3 * std::max(std::abs(a.dut[i]), 1e-3);
-        for (const complex d : {complex(v, 0), complex(0, v)}) {
-            out.push_back(a);
-            out.back().dut[i] += d;
-        }
-    }
-    return out;
 }
 
 // Every record of an 18-record MEMS set and of an AC-coupled piezo set, every perturbation: the
 // update gives the full estimate's three complex main sensitivities to 1e-12 (they are O(1);
 // both are one-unknown ratios exact to ~1e-15 and differ by the order of the sums).
 TEST(TiltedClampUpdater, OneRecordChangedGivesTheFullEstimate) {
-    for (const dut_truth& truth : {mems_truth(), piezo_truth()}) {
-        const group g = noisy_group(truth, 18, 5);
-        tilted_clamp_updater updater;
-        tilted_clamp_estimate base, full;
-        updater.set_base(g.amplitudes, g.mountings, g.header, 2.0, base);
-        estimate_tilted_clamp(g.amplitudes, g.mountings, g.header, 2.0, full);
-        expect_same_parameters(base, full, 0.0);  // the base is the full estimate itself
-        ASSERT_EQ(updater.records(), g.amplitudes.size());
-        for (std::size_t k = 0; k < g.amplitudes.size(); ++k)
-            for (const record_amplitudes& changed : perturbed(g.amplitudes[k])) {
-                std::vector<record_amplitudes> a = g.amplitudes;
-                a[k] = changed;
-                tilted_clamp_estimate updated;
-                ASSERT_TRUE(updater.update(k, changed, updated)) << k;
-                estimate_tilted_clamp(a, g.mountings, g.header, 2.0, full);
-                expect_same_parameters(updated, full, 1e-12);
-            }
-    }
+    for (const dut_truth& truth : {mems_truth(), piezo_truth()})
+        testing::expect_updates_equal_full_estimates<traits>(noisy_group(truth, 18, 5), 1e-12);
 }
 
 // What the sums cannot follow is refused, and the caller estimates in full.
 TEST(TiltedClampUpdater, RefusesWhatIsNotAnUpdateOfTheBase) {
-    const group g = noisy_group(mems_truth(), 6, 7);
-    tilted_clamp_updater updater;
-    tilted_clamp_estimate e;
-    EXPECT_FALSE(updater.update(0, g.amplitudes[0], e));
-    updater.set_base(g.amplitudes, g.mountings, g.header, 2.0, e);
-    record_amplitudes noisier = g.amplitudes[1];
-    noisier.dut_residual_rms[2] *= 2;
-    EXPECT_FALSE(updater.update(1, noisier, e));
-    record_amplitudes own_clock = g.amplitudes[1];
-    own_clock.synchronized = false;
-    EXPECT_FALSE(updater.update(1, own_clock, e));
-    record_amplitudes still = g.amplitudes[1];
-    still.reference_accel = 0;
-    EXPECT_FALSE(updater.update(1, still, e));
-    EXPECT_FALSE(updater.update(6, g.amplitudes[0], e));
-    EXPECT_TRUE(updater.update(1, g.amplitudes[1], e));
+    testing::expect_refusals<traits>(noisy_group(mems_truth(), 6, 7));
 }
 
 // The host path: inside a record_perturbation_scope the first call is the base and later calls
 // updates of it; outside any scope every call is a full estimate; a stale base is never used.
 TEST(TiltedClampUpdater, HostPathFollowsTheDeclaredPerturbation) {
-    const group g = noisy_group(mems_truth(), 12, 8);
-    std::vector<record_amplitudes> a = g.amplitudes;
-    tilted_clamp_estimate host, full;
-    {
-        record_perturbation_scope scope;
-        estimate_for_host(a, g.mountings, g.header, 2.0, host);
-        for (std::size_t k : {0u, 5u, 11u}) {
-            scope.perturb(k);
-            a[k].dut[1] += complex(1e-3, -2e-3);
-            a[k].reference_accel *= complex(1.0, 1e-3);
-            estimate_for_host(a, g.mountings, g.header, 2.0, host);
-            estimate_tilted_clamp(a, g.mountings, g.header, 2.0, full);
-            expect_same_parameters(host, full, 1e-12);
-            a[k] = g.amplitudes[k];
-        }
-    }
-    EXPECT_EQ(current_record_perturbation().scope, 0u);
-    const group other = noisy_group(mems_truth(), 12, 9);
-    estimate_for_host(other.amplitudes, other.mountings, other.header, 2.0, host);
-    estimate_tilted_clamp(other.amplitudes, other.mountings, other.header, 2.0, full);
-    expect_same_parameters(host, full, 0.0);
-    EXPECT_EQ(host.dof, full.dof);
-    EXPECT_EQ(host.variance, full.variance);  // a full estimate, statistics and all
+    testing::expect_host_path_follows_the_perturbation<traits>(
+        noisy_group(mems_truth(), 12, 8), noisy_group(mems_truth(), 12, 9), {0u, 5u, 11u});
 }
 
 }  // namespace

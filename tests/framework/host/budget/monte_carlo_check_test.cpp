@@ -285,7 +285,9 @@ TEST(monte_carlo_check, within_precision_is_set_only_between_delta_and_two_delta
             ++checks;
             const double dmax = std::max(c->d_low, c->d_high);
             EXPECT_EQ(c->within_precision, !c->passed && dmax <= 2 * c->delta) << i;
-            if (c->passed) EXPECT_FALSE(c->within_precision);
+            if (c->passed) {
+                EXPECT_FALSE(c->within_precision);
+            }
         }
     EXPECT_EQ(checks, 6);
 }
