@@ -11,6 +11,6 @@ target_link_libraries(bench_drivers PRIVATE triaxcal_modbus triaxcal_serial)
 target_link_libraries(bench_budget PRIVATE triaxcal_matrix_lsq_core)
 add_dependencies(bench_steps triaxcal_runtime)  # runs procedures: host and plugins
 # bench_reports loads the report plugins and uses the reports' hand-built 20-frequency result.
-target_include_directories(bench_reports PRIVATE ${PROJECT_SOURCE_DIR}/plugins/reports/support/test)
+target_include_directories(bench_reports PRIVATE ${PROJECT_SOURCE_DIR}/plugins/reports/testing)
 target_compile_definitions(bench_reports PRIVATE TRIAXCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(bench_reports json csv dcc html pdf)

@@ -10,7 +10,7 @@
 #include <map>
 
 #include "registry/registry.hpp"
-#include "sample_result.hpp"
+#include "sample_results.hpp"
 
 namespace {
 
@@ -33,9 +33,9 @@ std::shared_ptr<triaxcal::report> make(const std::string& id) {
 struct fixture {
     fs::path dir =
         fs::temp_directory_path() / ("triaxcal-bench-reports-" + std::to_string(::getpid()));
-    triaxcal::run_info run = sample::run(dir);
-    triaxcal::calibration_result result = sample::result(20);
-    fixture() { sample::record_set(dir, result); }
+    triaxcal::run_info run = triaxcal::report_testing::certificate_run(dir);
+    triaxcal::calibration_result result = triaxcal::report_testing::certificate_result(20);
+    fixture() { triaxcal::report_testing::certificate_record_set(dir, result); }
     ~fixture() { fs::remove_all(dir); }
 };
 

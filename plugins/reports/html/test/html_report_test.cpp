@@ -8,7 +8,7 @@
 #include "gum_rounding.hpp"
 #include "html_test_support.hpp"
 #include "registry/registry.hpp"
-#include "sample_result.hpp"
+#include "sample_results.hpp"
 #include "triaxcal/error.hpp"
 #include "triaxcal/results_json.hpp"
 
@@ -108,9 +108,9 @@ TEST(html_report, a_page_that_fetches_is_caught) {
 
 TEST(html_report, one_run_states_its_results_escaped_and_renders_offline_with_its_plots) {
     const fs::path dir = fresh_dir();
-    const run_info run = sample::run(dir / "run");
-    const calibration_result r = sample::result(4);
-    sample::record_set(run.output_dir, r);
+    const run_info run = triaxcal::report_testing::certificate_run(dir / "run");
+    const calibration_result r = triaxcal::report_testing::certificate_result(4);
+    triaxcal::report_testing::certificate_record_set(run.output_dir, r);
     make_html({{"records", "ends"}})->on_result(run, r);
     const fs::path page = dir / "run" / "report.html";
     ASSERT_TRUE(fs::exists(page));
@@ -161,8 +161,8 @@ TEST(html_report, several_runs_are_compared_with_en_in_one_figure) {
     const fs::path dir = fresh_dir();
     std::vector<run_record> runs(3);
     for (int n = 0; n < 3; ++n) {
-        runs[n].run = sample::run(dir / ("run" + std::to_string(n)));
-        runs[n].result = sample::result(4, false);
+        runs[n].run = triaxcal::report_testing::certificate_run(dir / ("run" + std::to_string(n)));
+        runs[n].result = triaxcal::report_testing::certificate_result(4, false);
         runs[n].run.method = runs[n].result.method = n == 0   ? "matrix-lsq"
                                                      : n == 1 ? "axis-by-axis"
                                                               : "tilted-clamp";
@@ -205,8 +205,8 @@ TEST(html_report, several_runs_are_compared_with_en_in_one_figure) {
 
 TEST(html_report, a_run_that_did_not_complete_gets_a_page_marked_partial_with_the_reason) {
     const fs::path dir = fresh_dir();
-    const run_info run = sample::run(dir / "run");
-    const calibration_result partial = sample::result(2, false);
+    const run_info run = triaxcal::report_testing::certificate_run(dir / "run");
+    const calibration_result partial = triaxcal::report_testing::certificate_result(2, false);
     run_end end;
     end.status = "aborted";
     end.reason = "interrupted by the operator (SIGINT) at step 14 of 40";
@@ -244,9 +244,9 @@ TEST(html_report, a_run_that_did_not_complete_gets_a_page_marked_partial_with_th
 
 TEST(html_report, a_record_the_setting_names_that_the_set_does_not_have_is_refused) {
     const fs::path dir = fresh_dir();
-    const run_info run = sample::run(dir / "run");
-    const calibration_result r = sample::result(2, false);
-    sample::record_set(run.output_dir, r);
+    const run_info run = triaxcal::report_testing::certificate_run(dir / "run");
+    const calibration_result r = triaxcal::report_testing::certificate_result(2, false);
+    triaxcal::report_testing::certificate_record_set(run.output_dir, r);
     try {
         make_html({{"records", "records/none.csv"}})->on_result(run, r);
         FAIL() << "accepted";

@@ -14,7 +14,7 @@
 #include "registry/registry.hpp"
 #include "report_text.hpp"
 #include "result_plots.hpp"
-#include "sample_result.hpp"
+#include "sample_results.hpp"
 #include "triaxcal/error.hpp"
 #include "triaxcal/results_json.hpp"
 
@@ -145,8 +145,8 @@ std::string refusal(const std::map<std::string, std::string>& settings, const ru
 
 TEST(pdf_report, the_certificate_numbers_every_page_and_states_every_value_as_rounded) {
     const fs::path dir = fresh_dir();
-    const run_info run = sample::run(dir / "run");
-    const calibration_result r = sample::result(20);  // 20 frequencies: the tables run over pages
+    const run_info run = triaxcal::report_testing::certificate_run(dir / "run");
+    const calibration_result r = triaxcal::report_testing::certificate_result(20);  // 20 frequencies: the tables run over pages
     make_pdf({{"lab", lab()},
               {"dut_manufacturer", "ACME"},
               {"dut_serial", "SN 42"},
@@ -208,8 +208,8 @@ TEST(pdf_report, the_certificate_numbers_every_page_and_states_every_value_as_ro
 
 TEST(pdf_report, a_run_that_did_not_complete_gets_no_certificate) {
     const fs::path dir = fresh_dir();
-    const run_info run = sample::run(dir / "run");
-    const calibration_result partial = sample::result(2, false);
+    const run_info run = triaxcal::report_testing::certificate_run(dir / "run");
+    const calibration_result partial = triaxcal::report_testing::certificate_result(2, false);
     run_end end;
     end.status = "aborted";
     end.reason = "interrupted by the operator";
@@ -226,9 +226,9 @@ TEST(pdf_report, a_run_that_did_not_complete_gets_no_certificate) {
 // No lab file (no setting, no bench lab:, no --lab): refused, naming the three ways to give one.
 TEST(pdf_report, without_a_lab_file_no_certificate_is_written) {
     const fs::path dir = fresh_dir();
-    const run_info run = sample::run(dir / "run");
+    const run_info run = triaxcal::report_testing::certificate_run(dir / "run");
     try {
-        make_pdf({})->on_result(run, sample::result(2, true));
+        make_pdf({})->on_result(run, triaxcal::report_testing::certificate_result(2, true));
         ADD_FAILURE() << "not refused";
     } catch (const triaxcal::error& e) {
         EXPECT_NE(std::string(e.what()).find("cannot write: no lab file"), std::string::npos) << e.what();
@@ -239,21 +239,21 @@ TEST(pdf_report, without_a_lab_file_no_certificate_is_written) {
 
 TEST(pdf_report, a_result_without_uncertainty_or_with_a_nan_is_refused_and_no_file_is_written) {
     const fs::path dir = fresh_dir();
-    const run_info run = sample::run(dir / "run");
+    const run_info run = triaxcal::report_testing::certificate_run(dir / "run");
     const fs::path pdf = dir / "run" / "certificate.pdf";
-    calibration_result r = sample::result(3, false);
+    calibration_result r = triaxcal::report_testing::certificate_result(3, false);
     r.points[2].uncertainty.reset();
     std::string m = refusal({{"lab", lab()}}, run, r);
     EXPECT_NE(m.find("S_xx at 16 Hz has no uncertainty evaluation"), std::string::npos) << m;
     EXPECT_FALSE(fs::exists(pdf));
 
-    r = sample::result(3, false);
+    r = triaxcal::report_testing::certificate_result(3, false);
     r.points[1].sensitivity[2][2] = std::nan("");
     m = refusal({{"lab", lab()}}, run, r);
     EXPECT_NE(m.find("S_zz at 2 Hz: cannot state a value of nan"), std::string::npos) << m;
     EXPECT_FALSE(fs::exists(pdf));
 
-    m = refusal({{"lab", lab()}, {"customer", "nobody"}}, run, sample::result(2, false));
+    m = refusal({{"lab", lab()}, {"customer", "nobody"}}, run, triaxcal::report_testing::certificate_result(2, false));
     EXPECT_NE(m.find("no customer \"nobody\""), std::string::npos) << m;
     EXPECT_FALSE(fs::exists(pdf));
     if (!HasFailure()) fs::remove_all(dir);  // a failed test leaves its files to look at

@@ -92,7 +92,9 @@ TEST(results_json, round_trips_bit_for_bit) {
         EXPECT_EQ(c.frequency_hz, e.frequency_hz);
         EXPECT_EQ(c.value, e.value);
         EXPECT_EQ(std::isnan(c.expanded), std::isnan(e.expanded));
-        if (!std::isnan(e.expanded)) EXPECT_EQ(c.expanded, e.expanded);
+        if (!std::isnan(e.expanded)) {
+            EXPECT_EQ(c.expanded, e.expanded);
+        }
         EXPECT_EQ(c.coverage_factor, e.coverage_factor);
         EXPECT_EQ(c.unit, e.unit);
         EXPECT_EQ(c.lower, e.lower);
