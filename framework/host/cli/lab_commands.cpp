@@ -30,6 +30,13 @@ std::unique_ptr<store::database> open_store(const arguments& a,
     return store::database::open(a.option("db"), c);
 }
 
+/// For a command that only reads (or changes what must exist already): a store that does not
+/// exist is named as such, not created.
+std::unique_ptr<store::database> open_existing_store(
+    const arguments& a, store::schema_check c = store::schema_check::current) {
+    return store::database::open(a.option("db"), c, store::creation::refused);
+}
+
 nlohmann::json optional_json(const std::optional<double>& v) {
     return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
 }
@@ -142,7 +149,7 @@ int asset(const std::vector<std::string>& args, std::ostream& out, std::ostream&
             f.owner = a.option("owner");
             f.location = a.option("location");
             f.kind = a.option("kind");
-            auto db = open_store(a);
+            auto db = open_existing_store(a);
             const auto assets = lab::list_assets(*db, f);
             if (json) {
                 nlohmann::json j = nlohmann::json::array();
@@ -155,7 +162,7 @@ int asset(const std::vector<std::string>& args, std::ostream& out, std::ostream&
         }
         if (action == "show") {
             require_positional(a, 2, "asset show takes an asset ID");
-            auto db = open_store(a);
+            auto db = open_existing_store(a);
             const lab::asset x = lab::require_asset(*db, a.positional[1]);
             const auto cals = lab::calibrations_of(*db, x.id);
             if (json) {
@@ -197,7 +204,7 @@ int asset(const std::vector<std::string>& args, std::ostream& out, std::ostream&
         }
         if (action == "retire") {
             require_positional(a, 2, "asset retire takes an asset ID");
-            auto db = open_store(a);
+            auto db = open_existing_store(a);
             lab::retire_asset(*db, a.positional[1], a.option("reason"));
             out << "retired asset " << a.positional[1] << " (kept with its history)\n";
             return static_cast<int>(sequencer::exit_pass);
@@ -209,7 +216,7 @@ int asset(const std::vector<std::string>& args, std::ostream& out, std::ostream&
 
 int history(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     return with_arguments(specs::history(), args, out, err, [&](const arguments& a) {
-        auto db = open_store(a);
+        auto db = open_existing_store(a);
         const lab::asset x = lab::require_asset(*db, a.positional[0]);
         const auto cals = lab::calibrations_of(*db, x.id);
         const auto series = lab::asset_history(cals);
@@ -285,7 +292,7 @@ int db(const std::vector<std::string>& args, std::ostream& out, std::ostream& er
         }
         if (action == "status") {
             require_positional(a, 1, "db status takes no other argument");
-            auto d = open_store(a, store::schema_check::none);
+            auto d = open_existing_store(a, store::schema_check::none);
             const auto s = store::status(*d);
             out << store::to_string(d->kind()) << " store " << store::printable_locator(d->locator())
                 << ": schema version " << s.version << " (this triaxcal: " << s.latest << ")\n";

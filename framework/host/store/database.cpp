@@ -110,7 +110,8 @@ database::database(engine e, std::string locator, std::unique_ptr<soci::session>
 
 database::~database() = default;
 
-std::unique_ptr<database> database::open(const std::string& given, schema_check check) {
+std::unique_ptr<database> database::open(const std::string& given, schema_check check,
+                                         creation create) {
     const std::string locator = resolve_locator(given);
     std::unique_ptr<database> db;
     if (is_url(locator)) {
@@ -129,6 +130,10 @@ std::unique_ptr<database> database::open(const std::string& given, schema_check 
     } else {
         const fs::path file(locator);
         std::error_code ec;
+        if (create == creation::refused && !fs::exists(file, ec))
+            throw store_error("SQLite store " + locator +
+                              ": does not exist (nothing has been recorded there yet; `triaxcal "
+                              "asset add`, `asset import` or `db migrate` creates it)");
         if (given.empty() && !fs::exists(file, ec))
             fs::create_directories(file.parent_path(), ec);  // the default location, first use
         const fs::path parent = file.has_parent_path() ? file.parent_path() : fs::path(".");
@@ -151,6 +156,11 @@ std::unique_ptr<database> database::open(const std::string& given, schema_check 
             db->session() << "PRAGMA foreign_keys = ON";
         });
     }
+    if (create == creation::refused && check == schema_check::current && schema_version(*db) == 0)
+        throw store_error(std::string(to_string(db->kind())) + " store " +
+                          printable_locator(locator) +
+                          ": holds no triaxcal schema yet (nothing has been recorded there; "
+                          "`triaxcal db migrate` creates it)");
     if (check == schema_check::current) {
         if (schema_version(*db) == 0) migrate(*db);
         require_current(*db);

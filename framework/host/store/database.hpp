@@ -42,13 +42,21 @@ enum class schema_check {
     none,     ///< no check (`db migrate`, `db status`)
 };
 
+/// Whether open() may create the store: a command that only reads (asset list, history, due,
+/// db status) leaves a store that does not exist — or a PostgreSQL database with no triaxcal
+/// schema — as it is and says so instead.
+enum class creation { allowed, refused };
+
 class database {
 public:
     /// Opens the store at `locator` (see resolve_locator). A SQLite file that is not a SQLite
     /// database, a PostgreSQL server that cannot be reached, a schema newer than this program
     /// (and, with schema_check::current, an older one) are each a store_error; nothing is written.
+    /// With creation::refused, a SQLite file that does not exist (and, with schema_check::current,
+    /// a store with no schema) is a store_error too, and nothing is created.
     static std::unique_ptr<database> open(const std::string& locator,
-                                          schema_check check = schema_check::current);
+                                          schema_check check = schema_check::current,
+                                          creation create = creation::allowed);
     ~database();
     database(const database&) = delete;
     database& operator=(const database&) = delete;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <set>
 
@@ -126,13 +127,18 @@ TEST_P(lab_store_cli, a_malformed_csv_or_an_unknown_asset_writes_nothing) {
     EXPECT_NE(r.err.find(csv.string() + ":3:31: interval_days: expected a positive whole number"),
               std::string::npos)
         << r.err;
+    // Not even the store was created (a reading command does not create one either).
     r = triaxcal_cli({"asset", "list", "--db", locator, "--format", "json"});
-    ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_EQ(nlohmann::json::parse(r.out).size(), 0u);
+    EXPECT_EQ(r.code, 4);
+    EXPECT_TRUE(r.err.find("does not exist") != std::string::npos ||
+                r.err.find("holds no triaxcal schema yet") != std::string::npos)
+        << r.err;
+    ASSERT_EQ(triaxcal_cli({"db", "migrate", "--db", locator}).code, 0);
     r = triaxcal_cli({"asset", "add", "A-9", "--model", "M", "--kind", "dut", "--db", locator});
     EXPECT_EQ(r.code, 2);
     EXPECT_NE(r.err.find("asset add: --serial: must not be empty"), std::string::npos) << r.err;
     r = triaxcal_cli({"asset", "list", "--db", locator, "--format", "json", "--all"});
+    ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(nlohmann::json::parse(r.out).size(), 0u);
     r = triaxcal_cli({"history", "NOPE", "--db", locator});
     EXPECT_EQ(r.code, 4);
@@ -161,6 +167,32 @@ TEST(lab_store_cli_errors, a_run_whose_dut_is_not_an_asset_says_so_and_passes) {
                          "; calibration not recorded"),
               std::string::npos)
         << r.out;
+}
+
+// A command that only reads names a store that does not exist instead of creating it — the
+// default location included (XDG_DATA_HOME points into the test's directory).
+TEST(lab_store_cli_errors, reading_commands_create_no_store) {
+    const fs::path dir = make_temp_dir("lab-read");
+    const std::string db = (dir / "typo.db").string();
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{"asset", "list"}, {"asset", "show", "MEMS-SIM-0001"},
+          {"asset", "retire", "MEMS-SIM-0001"}, {"history", "MEMS-SIM-0001"}, {"db", "status"}}) {
+        std::vector<std::string> with_db = args;
+        with_db.insert(with_db.end(), {"--db", db});
+        const auto r = triaxcal_cli(with_db);
+        EXPECT_EQ(r.code, 4) << args[0] << ' ' << args[1];
+        EXPECT_NE(r.err.find("SQLite store " + db + ": does not exist"), std::string::npos) << r.err;
+        EXPECT_FALSE(fs::exists(db)) << args[0] << ' ' << args[1];
+    }
+    const char* xdg = std::getenv("XDG_DATA_HOME");
+    const std::string saved = xdg ? xdg : "";
+    ::setenv("XDG_DATA_HOME", dir.string().c_str(), 1);
+    ::unsetenv("TRIAXCAL_DB");
+    const auto r = triaxcal_cli({"asset", "list"});
+    if (xdg) ::setenv("XDG_DATA_HOME", saved.c_str(), 1); else ::unsetenv("XDG_DATA_HOME");
+    EXPECT_EQ(r.code, 4) << r.err;
+    EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "triaxcal")) << r.err;
 }
 
 }  // namespace
