@@ -79,15 +79,31 @@ const command_spec& asset() {
 }
 
 const command_spec& history() {
-    static const command_spec s{
-        "history",
-        "An asset's calibrations: each main sensitivity over time with U, and its drift per year.",
-        "ASSET",
-        "the asset id",
-        "ASSET",
-        1,
-        1,
-        {db_option(), format_option()}};
+    static const command_spec s = [] {
+        command_spec c{
+            "history",
+            "An asset's calibrations: each main sensitivity over time with U, and its drift per "
+            "year; --report renders them together (html: compared, with their history plotted).",
+            "ASSET",
+            "the asset id",
+            "ASSET [--report ID[,ID...]] [--out DIR] [--lab FILE]",
+            1,
+            1,
+            {db_option(), format_option()}};
+        option_spec report = text_option(
+            "report", "ID",
+            "render the recorded results with report plugins (html: the calibrations compared, "
+            "with E_n, and each S_ii against its date; repeatable or comma-separated)");
+        report.repeatable = true;
+        option_spec out = text_option("out", "DIR", "where --report writes (default: a new "
+                                                    "directory history-ASSET-<UTC time> here)");
+        out.kind = value_kind::output_dir;
+        c.options.push_back(report);
+        c.options.push_back(out);
+        c.options.push_back(text_option(
+            "lab", "FILE", "the lab file (triaxcal-lab/1) for --report formats that take one"));
+        return c;
+    }();
     return s;
 }
 

@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cctype>
 #include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <ostream>
 #include <sstream>
@@ -13,6 +15,10 @@
 #include "lab/assets.hpp"
 #include "lab/calibrations.hpp"
 #include "lab/history.hpp"
+#include "registry/registry.hpp"
+#include "sequencer/offline_analysis.hpp"
+#include "sequencer/report_runs.hpp"
+#include "triaxcal/results_json.hpp"
 #include "sequencer/run.hpp"
 #include "store/database.hpp"
 #include "store/migrations.hpp"
@@ -214,11 +220,64 @@ int asset(const std::vector<std::string>& args, std::ostream& out, std::ostream&
     });
 }
 
+namespace {
+
+std::vector<std::string> comma_list(const std::vector<std::string>& given) {
+    std::vector<std::string> out;
+    for (const std::string& f : given) {
+        std::size_t from = 0;
+        for (std::size_t comma; (comma = f.find(',', from)) != std::string::npos; from = comma + 1)
+            out.push_back(f.substr(from, comma - from));
+        out.push_back(f.substr(from));
+    }
+    return out;
+}
+
+/// `history ASSET --report ID...`: the results the store keeps of each calibration (its whole
+/// results.json text), read through the SDK codec and rendered together by the report plugins.
+int history_reports(const lab::asset& x, const std::vector<lab::calibration_record>& cals,
+                    const std::vector<std::string>& formats, const arguments& a,
+                    std::ostream& out, std::ostream& err) {
+    if (cals.empty())
+        throw error("asset " + x.id + " has no calibration recorded: nothing to report");
+    std::vector<run_record> runs;
+    for (const auto& c : cals) {
+        results_document d =
+            read_results_json(c.results_json, "calibration " + std::to_string(c.id) + " of " + x.id);
+        runs.push_back({std::move(d.run), std::move(d.result)});
+    }
+    std::string name = "history-" + x.id;
+    for (char& ch : name)
+        if (!std::isalnum(static_cast<unsigned char>(ch)) && ch != '-' && ch != '_' && ch != '.')
+            ch = '_';
+    const fs::path out_dir = sequencer::derived_out_dir(".", a.option("out"), name);
+    registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+    sequencer::report_outcome o;
+    try {
+        o = sequencer::render_run_records(plugins, std::move(runs), formats, a.option("lab"), out_dir);
+    } catch (const sequencer::report_request_error& e) {
+        throw usage_error(e.option() + ": " + e.what());
+    }
+    for (const auto& f : o.failures) err << "error: " << f << '\n';
+    if (!o.failures.empty()) return static_cast<int>(sequencer::exit_error);
+    out << cals.size() << (cals.size() == 1 ? " calibration" : " calibrations") << " of " << x.id
+        << ": reports in " << o.out_dir.string() << '\n';
+    return static_cast<int>(sequencer::exit_pass);
+}
+
+}  // namespace
+
 int history(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
     return with_arguments(specs::history(), args, out, err, [&](const arguments& a) {
+        const auto formats = comma_list(a.all("report"));
+        if (formats.empty() && !a.option("out").empty())
+            throw usage_error("--out: only with --report (the table and json go to standard output)");
+        if (!a.option("lab").empty() && !fs::is_regular_file(a.option("lab")))
+            throw usage_error("--lab " + a.option("lab") + ": no such file");
         auto db = open_existing_store(a);
         const lab::asset x = lab::require_asset(*db, a.positional[0]);
-        const auto cals = lab::calibrations_of(*db, x.id);
+        const auto cals = lab::calibrations_of(*db, x.id, !formats.empty());
+        if (!formats.empty()) return history_reports(x, cals, formats, a, out, err);
         const auto series = lab::asset_history(cals);
         const std::string unit = cals.empty() ? "" : cals.back().unit;
         if (a.option("format") == "json") {

@@ -231,15 +231,18 @@ long long record_calibration(store::database& db, const calibration_record& c,
     });
 }
 
-std::vector<calibration_record> calibrations_of(store::database& db, const std::string& asset_id) {
+std::vector<calibration_record> calibrations_of(store::database& db, const std::string& asset_id,
+                                                bool with_results) {
     return store::guarded(db, "reading the calibrations of " + asset_id, [&] {
         std::vector<calibration_record> out;
         soci::rowset<soci::row> rows =
             (db.session().prepare
-                 << "SELECT id, state, certificate_number, started_utc, finished_utc, "
-                    "recorded_utc, method, verdict, unit, bench_id, operator_name, "
-                    "record_set_path, record_set_sha256, results_path, results_sha256 "
-                    "FROM calibrations WHERE asset_id = :a ORDER BY finished_utc, id",
+                 << std::string("SELECT id, state, certificate_number, started_utc, finished_utc, "
+                                "recorded_utc, method, verdict, unit, bench_id, operator_name, "
+                                "record_set_path, record_set_sha256, results_path, "
+                                "results_sha256, ") +
+                        (with_results ? "results_json" : "CAST('' AS TEXT)") +
+                        " FROM calibrations WHERE asset_id = :a ORDER BY finished_utc, id",
              soci::use(asset_id));
         using store::column_text;
         for (const auto& r : rows) {
@@ -260,6 +263,7 @@ std::vector<calibration_record> calibrations_of(store::database& db, const std::
             c.record_set_sha256 = column_text(r, 12);
             c.results_path = column_text(r, 13);
             c.results_sha256 = column_text(r, 14);
+            c.results_json = column_text(r, 15);
             out.push_back(std::move(c));
         }
         for (auto& c : out) {

@@ -73,8 +73,10 @@ std::string default_operator();
 long long record_calibration(store::database& db, const calibration_record& c,
                              const std::function<void()>& before_commit = {});
 
-/// The calibrations of `asset_id`, oldest first, with their points (results_json left empty).
-std::vector<calibration_record> calibrations_of(store::database& db, const std::string& asset_id);
+/// The calibrations of `asset_id`, oldest first, with their points; results_json only when
+/// `with_results` (it is the largest column).
+std::vector<calibration_record> calibrations_of(store::database& db, const std::string& asset_id,
+                                                bool with_results = false);
 
 /// Issues the next certificate number of the store ("TXC-<year>-<serial, 6 digits>"): one
 /// sequence shared by every bench using the store, unique by constraint, never reused. When

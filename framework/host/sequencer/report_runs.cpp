@@ -53,19 +53,26 @@ bool takes_lab(const registry::manifest& m) {
 
 /// The report's settings: the run's own (its recorded procedure's, when it names the format), the
 /// lab file (--lab, else the copy of the bench's `lab:` the run kept), manifest defaults.
-parameter_map settings_for(const registry::manifest& m, const fs::path& dir, const std::string& lab) {
+/// `dir` null: runs without a directory (results from the lab store), --lab or nothing.
+parameter_map settings_for(const registry::manifest& m, const fs::path* dir, const std::string& lab) {
     YAML::Node given(YAML::NodeType::Map);
-    const recordset::run_metadata meta = recordset::read_metadata(dir);
     if (takes_lab(m)) {
+        const recordset::input_copy* copy = nullptr;
+        recordset::run_metadata meta;
+        if (dir && lab.empty()) {
+            meta = recordset::read_metadata(*dir);
+            copy = meta.input("lab");
+        }
         if (!lab.empty())
             given["lab"] = fs::absolute(lab).lexically_normal().string();
-        else if (const recordset::input_copy* copy = meta.input("lab"))
-            given["lab"] = fs::absolute(dir / copy->file).lexically_normal().string();
+        else if (copy)
+            given["lab"] = fs::absolute(*dir / copy->file).lexically_normal().string();
         else
-            throw report_request_error("--lab", "the " + m.id + " report needs a lab file (" +
-                                                    dir.string() +
-                                                    " keeps none: its bench names no lab:); "
-                                                    "give --lab FILE");
+            throw report_request_error(
+                "--lab", "the " + m.id + " report needs a lab file (" +
+                             (dir ? dir->string() + " keeps none: its bench names no lab:"
+                                  : std::string("results from the lab store keep none")) +
+                             "); give --lab FILE");
     }
     parameter_map out;
     std::vector<diagnostic> diags;
@@ -84,14 +91,13 @@ std::string report_ids(const registry::plugin_registry& plugins) {
     return s;
 }
 
-}  // namespace
-
-report_outcome render_reports(registry::plugin_registry& plugins, const report_request& r) {
-    if (r.formats.empty())
+std::vector<const registry::manifest*> report_manifests(const registry::plugin_registry& plugins,
+                                                       const std::vector<std::string>& formats) {
+    if (formats.empty())
         throw report_request_error("--format", "give at least one --format ID (report plugins: " +
                                                    report_ids(plugins) + ")");
     std::vector<const registry::manifest*> manifests;
-    for (const auto& id : r.formats) {
+    for (const auto& id : formats) {
         const registry::manifest* m = plugins.find(id, "report");
         if (!m)
             throw report_request_error("--format", "no report plugin \"" + id +
@@ -99,22 +105,13 @@ report_outcome render_reports(registry::plugin_registry& plugins, const report_r
                                                        report_ids(plugins));
         manifests.push_back(m);
     }
-    report_outcome o;
-    o.runs = read_runs(r.dirs);
-    for (const fs::path& dir : r.dirs) {
-        std::error_code ec;
-        if (!r.out_dir.empty() && fs::exists(r.out_dir) && fs::equivalent(dir, r.out_dir, ec))
-            throw report_request_error("--out", r.out_dir.string() +
-                                                    " is a run directory given; a report never "
-                                                    "writes over a run's own files");
-    }
-    // Settings first (a missing lab file refuses the request before anything is written).
-    std::vector<procedure::report_spec> specs;
-    for (const registry::manifest* m : manifests)
-        specs.push_back({m->id, settings_for(*m, r.dirs.front(), r.lab), {}});
-    o.out_dir = derived_out_dir(r.dirs.front(), r.out_dir, "reports");
-    fs::create_directories(o.out_dir);
+    return manifests;
+}
 
+/// One run through on_run_start, on_result and on_run_end; several through on_runs.
+void render(registry::plugin_registry& plugins, const std::vector<procedure::report_spec>& specs,
+            report_outcome& o) {
+    fs::create_directories(o.out_dir);
     report_bus bus(std::cerr);
     for (const auto& spec : specs) bus.add(plugins, spec);
     if (o.runs.size() == 1) {
@@ -132,6 +129,42 @@ report_outcome render_reports(registry::plugin_registry& plugins, const report_r
         bus.runs(runs, o.out_dir.string());
     }
     o.failures = bus.failures();
+}
+
+}  // namespace
+
+report_outcome render_run_records(registry::plugin_registry& plugins, std::vector<run_record> runs,
+                                  const std::vector<std::string>& formats, const std::string& lab,
+                                  const fs::path& out_dir) {
+    const auto manifests = report_manifests(plugins, formats);
+    if (runs.empty()) throw report_request_error("ASSET", "no results to report");
+    report_outcome o;
+    o.runs = std::move(runs);
+    std::vector<procedure::report_spec> specs;
+    for (const registry::manifest* m : manifests)
+        specs.push_back({m->id, settings_for(*m, nullptr, lab), {}});
+    o.out_dir = out_dir;
+    render(plugins, specs, o);
+    return o;
+}
+
+report_outcome render_reports(registry::plugin_registry& plugins, const report_request& r) {
+    const auto manifests = report_manifests(plugins, r.formats);
+    report_outcome o;
+    o.runs = read_runs(r.dirs);
+    for (const fs::path& dir : r.dirs) {
+        std::error_code ec;
+        if (!r.out_dir.empty() && fs::exists(r.out_dir) && fs::equivalent(dir, r.out_dir, ec))
+            throw report_request_error("--out", r.out_dir.string() +
+                                                    " is a run directory given; a report never "
+                                                    "writes over a run's own files");
+    }
+    // Settings first (a missing lab file refuses the request before anything is written).
+    std::vector<procedure::report_spec> specs;
+    for (const registry::manifest* m : manifests)
+        specs.push_back({m->id, settings_for(*m, &r.dirs.front(), r.lab), {}});
+    o.out_dir = derived_out_dir(r.dirs.front(), r.out_dir, "reports");
+    render(plugins, specs, o);
     return o;
 }
 

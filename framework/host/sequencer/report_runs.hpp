@@ -45,4 +45,11 @@ std::vector<run_record> read_runs(const std::vector<std::filesystem::path>& dirs
 /// for a results file that does not read; a report that fails is in `failures`.
 report_outcome render_reports(registry::plugin_registry& plugins, const report_request& r);
 
+/// Renders runs that have no directory to read (the results the lab store keeps: `triaxcal
+/// history ASSET --report ID`) into `out_dir`, as render_reports does; a report that needs a
+/// lab file gets `lab` or is refused (report_request_error).
+report_outcome render_run_records(registry::plugin_registry& plugins, std::vector<run_record> runs,
+                                  const std::vector<std::string>& formats, const std::string& lab,
+                                  const std::filesystem::path& out_dir);
+
 }  // namespace triaxcal::sequencer

@@ -404,6 +404,14 @@ std::string render_runs(const std::vector<run_record>& runs, const page_options&
     c.set("dut_notes", text_list(dut_notes));
     if (const auto f = rs::main_sensitivity_figure(labelled))
         c.set("main_figure", figure_entry(*f, 260.0 * f->charts.size() + 60, "compare-main"));
+    // Runs of different days are a history too: each S_ii against the date of its run.
+    std::vector<rs::dated_result> dated;
+    for (const auto& r : runs)
+        if (const auto y = rs::decimal_year(r.run.finished_utc.empty() ? r.run.started_utc
+                                                                       : r.run.finished_utc))
+            dated.push_back({*y, &r.result});
+    if (const auto f = rs::history_figure(dated))
+        c.set("history_figure", figure_entry(*f, 260.0 * f->charts.size() + 60, "compare-history"));
     ms::data en{ms::data::type::list};
     for (const auto& e : rs::normalised_errors(runs)) {
         ms::data row;

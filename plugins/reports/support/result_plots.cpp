@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 
 #include "gum_rounding.hpp"
 #include "triaxcal/signal.hpp"
@@ -48,6 +49,69 @@ std::optional<plot::figure> main_sensitivity_figure(const std::vector<labelled_r
                 unit = r.unit;
                 c.lines.push_back(std::move(s));
             }
+        }
+        if (c.lines.empty()) continue;
+        c.y_label = name + " / (" + display_unit(unit) + ")";
+        f.charts.push_back(std::move(c));
+    }
+    if (f.charts.empty()) return std::nullopt;
+    return f;
+}
+
+std::optional<double> decimal_year(const std::string& utc) {
+    std::tm t{};
+    char z = 0;
+    if (std::sscanf(utc.c_str(), "%4d-%2d-%2dT%2d:%2d:%2d%c", &t.tm_year, &t.tm_mon, &t.tm_mday,
+                    &t.tm_hour, &t.tm_min, &t.tm_sec, &z) != 7 ||
+        z != 'Z')
+        return std::nullopt;
+    const int year = t.tm_year;
+    t.tm_year -= 1900;
+    t.tm_mon -= 1;
+    const std::time_t at = timegm(&t);
+    std::tm start{};
+    start.tm_year = year - 1900;
+    start.tm_mday = 1;
+    std::tm next = start;
+    next.tm_year += 1;
+    const std::time_t a = timegm(&start), b = timegm(&next);
+    if (at == -1 || a == -1 || b <= a) return std::nullopt;
+    return year + static_cast<double>(at - a) / static_cast<double>(b - a);
+}
+
+std::optional<plot::figure> history_figure(std::vector<dated_result> runs) {
+    std::sort(runs.begin(), runs.end(), [](auto& a, auto& b) { return a.year < b.year; });
+    if (runs.size() < 2 || runs.back().year - runs.front().year < 1.0 / 365.25) return std::nullopt;
+    std::vector<double> frequencies;
+    for (const auto& d : runs)
+        for (const auto& p : d.result->points) frequencies.push_back(p.frequency_hz);
+    std::sort(frequencies.begin(), frequencies.end());
+    frequencies.erase(std::unique(frequencies.begin(), frequencies.end()), frequencies.end());
+    plot::figure f;
+    f.title = "Main sensitivity against calibration date (error bars: expanded uncertainty U)";
+    for (int i = 0; i < 3; ++i) {
+        plot::chart c;
+        const std::string name = std::string("S_") + axis_name(i) + axis_name(i);
+        c.title = name;
+        c.x_label = "calibration date / year";
+        std::string unit;
+        for (std::size_t n = 0; n < frequencies.size(); ++n) {
+            plot::series s;
+            char label[48];
+            std::snprintf(label, sizeof label, "%g Hz", frequencies[n]);
+            s.name = label;
+            s.colour = plot::colour(n);
+            for (const auto& d : runs)
+                for (const auto& p : d.result->points) {
+                    const auto& v = p.sensitivity[i][i];
+                    if (p.frequency_hz != frequencies[n] || !v) continue;
+                    plot::point pt{d.year, *v, std::nullopt};
+                    if (p.uncertainty && p.uncertainty->main[i])
+                        pt.error = p.uncertainty->main[i]->expanded_relative * std::fabs(*v);
+                    s.points.push_back(pt);
+                    unit = d.result->unit;
+                }
+            if (!s.points.empty()) c.lines.push_back(std::move(s));
         }
         if (c.lines.empty()) continue;
         c.y_label = name + " / (" + display_unit(unit) + ")";

@@ -21,6 +21,21 @@ struct labelled_result {
 /// Axes no result determines are left out. Empty when none is determined.
 std::optional<plot::figure> main_sensitivity_figure(const std::vector<labelled_result>& runs);
 
+/// A result with the time of its run, in years (a decimal year: 2026.97).
+struct dated_result {
+    double year = 0;
+    const calibration_result* result = nullptr;
+};
+
+/// The decimal year of an ISO 8601 UTC time ("2026-12-13T14:05:09Z"), or nothing when `utc` is
+/// not one.
+std::optional<double> decimal_year(const std::string& utc);
+
+/// An asset's history: each main sensitivity S_ii against the date of its calibration, one chart
+/// per axis and one series per frequency, with error bars of the expanded uncertainty U. Empty
+/// when fewer than two of the results are of different days (a comparison, not a history).
+std::optional<plot::figure> history_figure(std::vector<dated_result> runs);
+
 /// |S_ii| and the phase of S_ii against frequency, the three axes as series (a Bode plot); the
 /// phase with error bars where its uncertainty is evaluated. Empty when nothing is determined.
 std::optional<plot::figure> frequency_response_figure(const calibration_result& r);

@@ -72,6 +72,30 @@ TEST_P(lab_store_cli, a_run_records_its_calibration_and_history_shows_it) {
     EXPECT_DOUBLE_EQ(s0["calibrations"][0]["sensitivity"].get<double>(),
                      first_point["sensitivity"][0][0].get<double>());
     EXPECT_EQ(s0["drift"]["none"], "one calibration");
+
+    // The recorded results rendered again from the store alone (the run directory moved away).
+    const fs::path moved = dir / "moved-run";
+    fs::rename(run, moved);
+    r = triaxcal_cli({"history", "MEMS-SIM-0001", "--db", locator, "--report", "html,json",
+                      "--out", (dir / "hist").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("1 calibration of MEMS-SIM-0001: reports in " + (dir / "hist").string()),
+              std::string::npos)
+        << r.out;
+    EXPECT_TRUE(fs::is_regular_file(dir / "hist" / "report.html"));
+    ASSERT_TRUE(fs::is_regular_file(dir / "hist" / "results.json"));
+    EXPECT_EQ(it::read_json(dir / "hist" / "results.json")["points"], results["points"]);
+    r = triaxcal_cli({"history", "MEMS-SIM-0001", "--db", locator, "--out", (dir / "h2").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--out: only with --report"), std::string::npos) << r.err;
+    r = triaxcal_cli({"history", "MEMS-SIM-0001", "--db", locator, "--report", "pdf", "--out",
+                      (dir / "h3").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("needs a lab file"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "h3"));
+    r = triaxcal_cli({"history", "PIEZO-SIM-0001", "--db", locator, "--report", "html"});
+    EXPECT_EQ(r.code, 4);
+    EXPECT_NE(r.err.find("has no calibration recorded"), std::string::npos) << r.err;
 }
 
 TEST_P(lab_store_cli, two_benches_recording_at_once_lose_and_duplicate_nothing) {

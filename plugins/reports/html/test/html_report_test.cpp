@@ -200,7 +200,31 @@ TEST(html_report, several_runs_are_compared_with_en_in_one_figure) {
               std::string::npos);
     expect_renders_offline(page, dir / "page.png");
     expect_figure_series(page, "compare-main", 3, dir);  // one series per run
+    EXPECT_EQ(html.find("compare-history"), std::string::npos) << "runs of one day: no history";
     if (!HasFailure()) fs::remove_all(dir);  // a failed test leaves its files to look at
+}
+
+// Calibrations of one DUT over the years (`triaxcal history ASSET --report html`): the page
+// adds each S_ii against the date of its calibration, one series per frequency.
+TEST(html_report, runs_of_different_dates_get_a_history_figure) {
+    const fs::path dir = fresh_dir();
+    const char* dates[3] = {"2024-06-03T09:00:00Z", "2025-06-10T10:30:00Z", "2026-12-13T16:40:00Z"};
+    std::vector<run_record> runs(3);
+    for (int n = 0; n < 3; ++n) {
+        runs[n].run = triaxcal::report_testing::certificate_run(dir / ("run" + std::to_string(n)));
+        runs[n].run.started_utc = runs[n].run.finished_utc = dates[n];
+        runs[n].result = triaxcal::report_testing::certificate_result(4, false);
+        for (auto& p : runs[n].result.points) *p.sensitivity[0][0] += 0.001 * n;  // a drift
+    }
+    make_html()->on_runs(runs, (dir / "history").string());
+    const fs::path page = dir / "history" / "report.html";
+    ASSERT_TRUE(fs::exists(page));
+    const std::string html = html_test::read(page);
+    expect_self_contained(html);
+    EXPECT_NE(html.find("<h2>History</h2>"), std::string::npos);
+    expect_renders_offline(page, dir / "page.png");
+    expect_figure_series(page, "compare-history", 4, dir);  // one series per frequency
+    if (!HasFailure()) fs::remove_all(dir);
 }
 
 TEST(html_report, a_run_that_did_not_complete_gets_a_page_marked_partial_with_the_reason) {

@@ -337,3 +337,14 @@ TEST(plots, degenerate_ranges_draw_and_the_png_is_written) {
     EXPECT_NE(message_of([&] { plot::write_png(f, 60, 30, png); }).find("no room for the chart"),
               std::string::npos);
 }
+
+// The decimal year of a run's time: the fraction of its own year (365 or 366 days) elapsed.
+TEST(result_plots, decimal_year_is_the_fraction_of_the_year_elapsed) {
+    using triaxcal::report_support::decimal_year;
+    EXPECT_DOUBLE_EQ(*decimal_year("2026-01-01T00:00:00Z"), 2026.0);
+    EXPECT_DOUBLE_EQ(*decimal_year("2026-07-02T12:00:00Z"), 2026.0 + 182.5 / 365);
+    EXPECT_DOUBLE_EQ(*decimal_year("2024-12-31T00:00:00Z"), 2024.0 + 365.0 / 366);  // a leap year
+    EXPECT_FALSE(decimal_year("2026-07-02"));
+    EXPECT_FALSE(decimal_year("2026-07-02T12:00:00+01:00"));
+    EXPECT_FALSE(decimal_year(""));
+}
