@@ -18,6 +18,8 @@ const command_spec& version();
 const command_spec& asset();
 const command_spec& history();
 const command_spec& db();
+/// `campaign` (cli/campaign_command_specs.cpp).
+const command_spec& campaign();
 /// --db PATH|URL, as every lab-store command takes it.
 option_spec db_option();
 /// The options `run` takes to record its calibration in the lab store (--db, --state).

@@ -10,6 +10,7 @@
 
 #include "budget/budget_file.hpp"
 #include "cli/arguments.hpp"
+#include "cli/campaign_commands.hpp"
 #include "cli/command_specs.hpp"
 #include "cli/lab_commands.hpp"
 #include "cli/lua_commands.hpp"
@@ -67,6 +68,9 @@ commands:
       an asset's main sensitivities over time with U, and their drift per year
   db migrate | db status | db record RUN_DIR [--state as-found|as-left]
       the lab store's schema, and recording a finished run's calibration
+  campaign run FILE [--out DIR] [--seed N] [--yes] | campaign resume ID [--yes] | campaign list
+        | campaign show ID [--format json]
+      qualification campaigns: each DUT in turn, recorded in the store, and a summary
 
 exit codes: 0 pass (or conditional pass, inconclusive, or no limits), 1 fail or conditional fail, 2 invalid input or command line, 3 aborted, 4 error,
   5 error and the bench may NOT be in its safe state
@@ -325,6 +329,7 @@ int main(const std::vector<std::string>& args, std::istream& in, std::ostream& o
     if (cmd == "asset") return asset(rest, out, err);
     if (cmd == "history") return history(rest, out, err);
     if (cmd == "db") return db(rest, out, err);
+    if (cmd == "campaign") return campaign(rest, in, out, err);  // cli/campaign_commands.cpp
     if (cmd == "version" || cmd == "--version") {
         return with_arguments(specs::version(), rest, out, err, [&](const arguments&) {
             out << "triaxcal " << TRIAXCAL_VERSION << '\n';

@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli/command_specs.hpp"
+#include "cli/lab_commands.hpp"
 #include "cli/summary.hpp"
 #include "lua/procedure_runner.hpp"
 #include "sequencer/resume_inputs.hpp"
@@ -126,7 +127,11 @@ int run_lua(const arguments& a, std::istream& in, std::ostream& out, std::ostrea
             << kept.string() << '\n';
     }
     sequencer::print_partial(outcome.end_note, kept, err);
-    return outcome.code;
+    // Each DUT that finished records its calibration when it is a registered asset, as a YAML
+    // run does (cli/lab_commands.cpp); a store that was asked for and cannot record is an error.
+    int code = outcome.code;
+    for (const auto& d : outcome.duts) code = record_finished_run(a, d.out_dir, code, out, err);
+    return code;
 }
 
 }  // namespace triaxcal::cli

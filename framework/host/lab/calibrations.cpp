@@ -165,6 +165,25 @@ calibration_record describe_run(const fs::path& dir, const std::string& state,
 
 long long record_calibration(store::database& db, const calibration_record& c,
                              const std::function<void()>& before_commit) {
+    return record_calibration_then(db, c, [&](long long) {
+        if (before_commit) before_commit();
+    });
+}
+
+std::optional<long long> calibration_with_results(store::database& db,
+                                                  const std::string& results_sha256) {
+    return store::guarded(db, "looking up a calibration", [&]() -> std::optional<long long> {
+        long long existing = 0;
+        soci::indicator ind = soci::i_null;
+        db.session() << "SELECT id FROM calibrations WHERE results_sha256 = :h",
+            soci::use(results_sha256), soci::into(existing, ind);
+        if (ind == soci::i_null || !db.session().got_data()) return std::nullopt;
+        return existing;
+    });
+}
+
+long long record_calibration_then(store::database& db, const calibration_record& c,
+                                  const std::function<void(long long)>& before_commit) {
     if (c.state != "as-found" && c.state != "as-left")
         throw error("calibration state must be as-found or as-left, got \"" + c.state + "\"");
     const asset a = require_asset(db, c.asset_id);
@@ -225,7 +244,7 @@ long long record_calibration(store::database& db, const calibration_record& c,
             phase = np.value, phase_ind = np.ind, phase_u = npu.value, phase_u_ind = npu.ind;
             st.execute(true);
         }
-        if (before_commit) before_commit();
+        if (before_commit) before_commit(id);
         t.commit();
         return id;
     });

@@ -73,6 +73,15 @@ std::string default_operator();
 long long record_calibration(store::database& db, const calibration_record& c,
                              const std::function<void()>& before_commit = {});
 
+/// record_calibration whose `before_commit` is given the new calibration's id: what else must
+/// change with it (a campaign item's verdict) is written in the same transaction.
+long long record_calibration_then(store::database& db, const calibration_record& c,
+                                  const std::function<void(long long id)>& before_commit);
+
+/// The calibration recorded from results whose SHA-256 is `results_sha256`, if any.
+std::optional<long long> calibration_with_results(store::database& db,
+                                                  const std::string& results_sha256);
+
 /// The calibrations of `asset_id`, oldest first, with their points (results_json left empty).
 std::vector<calibration_record> calibrations_of(store::database& db, const std::string& asset_id);
 

@@ -26,7 +26,7 @@ void read_method(yaml_check::checker& c, const yaml_check::map_view& m,
 void read_reports(yaml_check::checker& c, const yaml_check::map_view& m,
                   const registry::plugin_registry& plugins, procedure& p);
 
-/// A `limits` map: main_tolerance_percent, transverse_max_percent (each > 0), decision_rule
+/// A `limits` map: main_tolerance_percent, transverse_max_percent, offset_max (each > 0), decision_rule
 /// (simple | guarded) and guard_factor (≥ 0, guarded only; 1 when not given).
 void read_limits(yaml_check::checker& c, const yaml_check::field& f, limits_spec& l);
 

@@ -81,6 +81,7 @@ enum class decision_rule {
 struct limits_spec {
     std::optional<double> main_tolerance_percent;  ///< |S_ii/nominal − 1| ≤ tol
     std::optional<double> transverse_max_percent;  ///< |S_ij/S_jj| ≤ max (where determined)
+    std::optional<double> offset_max;              ///< |q_i| ≤ max, output unit (where determined)
     decision_rule rule = decision_rule::simple;
     double guard_factor = 0;                       ///< r of w = r·U (guarded; 1 unless given)
 };

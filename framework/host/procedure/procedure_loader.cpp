@@ -103,11 +103,13 @@ void read_reports(checker& c, const map_view& m, const registry::plugin_registry
 
 void read_limits(checker& c, const field& f, limits_spec& l) {
     map_view m(c, f,
-               {"main_tolerance_percent", "transverse_max_percent", "decision_rule", "guard_factor"});
+               {"main_tolerance_percent", "transverse_max_percent", "offset_max", "decision_rule",
+                "guard_factor"});
     if (const auto g = m.get("main_tolerance_percent"))
         l.main_tolerance_percent = c.number(*g, yaml_check::positive());
     if (const auto g = m.get("transverse_max_percent"))
         l.transverse_max_percent = c.number(*g, yaml_check::positive());
+    if (const auto g = m.get("offset_max")) l.offset_max = c.number(*g, yaml_check::positive());
     if (const auto g = m.get("decision_rule"))
         if (const auto rule = c.choice(*g, {"simple", "guarded"}))
             l.rule = *rule == "guarded" ? decision_rule::guarded : decision_rule::simple;

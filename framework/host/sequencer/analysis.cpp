@@ -73,7 +73,7 @@ void apply_limits(calibration_result& result, const procedure::limits_spec& limi
                   double nominal) {
     result.conformity.clear();
     result.decision.reset();
-    if (!limits.main_tolerance_percent && !limits.transverse_max_percent) {
+    if (!limits.main_tolerance_percent && !limits.transverse_max_percent && !limits.offset_max) {
         result.outcome = verdict::not_set;
         return;
     }
@@ -151,6 +151,43 @@ void apply_limits(calibration_result& result, const procedure::limits_spec& limi
                 check(std::move(c), buf);
             }
         }
+        // Offsets q_i (output unit): the pooled fit's, else the static fit's; U = k·u from the
+        // fit's own covariance with k = 2 (its Type A part: no budget row covers the offsets).
+        std::string unchecked_offset;
+        if (limits.offset_max) {
+            const std::optional<vec3>* q = &p.offset;
+            const std::vector<std::string>* names = &p.parameters;
+            const std::vector<double>* cov = &p.covariance;
+            if (!p.offset && p.static_fit && p.static_fit->offset) {
+                q = &p.static_fit->offset;
+                names = &p.static_fit->parameters;
+                cov = &p.static_fit->covariance;
+            }
+            for (int i = 0; i < 3; ++i) {
+                const std::string qname = std::string("q_") + axis[i];
+                if (!*q) {
+                    add(unchecked_offset, qname);
+                    continue;
+                }
+                conformity_check c;
+                c.frequency_hz = p.frequency_hz;
+                c.quantity = qname;
+                c.value = (**q)[static_cast<std::size_t>(i)];
+                c.unit = result.unit.substr(0, result.unit.find(" per "));
+                c.expanded = std::nan("");
+                const std::size_t n = names->size();
+                for (std::size_t k = 0; k < n; ++k)
+                    if ((*names)[k] == qname && cov->size() == n * n && (*cov)[k * n + k] >= 0) {
+                        c.expanded = 2 * std::sqrt((*cov)[k * n + k]);
+                        c.coverage_factor = 2;
+                    }
+                c.lower = -*limits.offset_max;
+                c.upper = *limits.offset_max;
+                std::snprintf(buf, sizeof buf, "(offset limit ±%g %s)", *limits.offset_max,
+                              c.unit.c_str());
+                check(std::move(c), buf);
+            }
+        }
         // A limit the results cannot show is not passed: the method leaves the entry undetermined
         // (tilted-clamp: every transverse one), so the verdict is at best inconclusive.
         const auto say = [&](const std::string& entries, const char* limit) {
@@ -163,6 +200,7 @@ void apply_limits(calibration_result& result, const procedure::limits_spec& limi
         };
         say(unchecked_main, "main_tolerance_percent");
         say(unchecked_transverse, "transverse_max_percent");
+        say(unchecked_offset, "offset_max");
     }
     result.outcome = worst;
     result.decision = make_statement(result, limits);

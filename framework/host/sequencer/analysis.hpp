@@ -40,6 +40,7 @@ calibration_result analyze(registry::plugin_registry& plugins, const record_set&
                            const uncertainty_settings& u = {});
 
 /// Main sensitivity within ±tol % of nominal, transverse |S_ij / S_jj| ≤ max % where determined,
+/// offsets |q_i| ≤ offset_max (output unit; U from the fit's covariance, k = 2) where determined,
 /// each decided under the limits' decision rule (sequencer/conformity.hpp) into
 /// result.conformity. Sets result.outcome (the worst check; inconclusive at best where a limit
 /// cannot be checked; not-set when no limit is given), result.decision (the statement of

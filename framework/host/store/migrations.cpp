@@ -117,6 +117,20 @@ const std::vector<migration_text>& texts() {
                   PRIMARY KEY (campaign_id, position),
                   UNIQUE (campaign_id, asset_id)))",
          }},
+        // Version 2 is the interval policies' (another branch). Version 3: what `campaign run`
+        // and `campaign resume` need to continue a campaign from the store alone.
+        {{3, "campaign runs: name, output directory and seed; per item its DUT file, times, "
+             "reasons and the run directories kept from interrupted attempts"},
+         {
+             "ALTER TABLE campaigns ADD COLUMN name TEXT",
+             "ALTER TABLE campaigns ADD COLUMN out_dir TEXT",
+             "ALTER TABLE campaigns ADD COLUMN seed {int}",
+             "ALTER TABLE campaign_items ADD COLUMN dut_file TEXT",
+             "ALTER TABLE campaign_items ADD COLUMN reason TEXT",
+             "ALTER TABLE campaign_items ADD COLUMN earlier_run_dirs TEXT",
+             "ALTER TABLE campaign_items ADD COLUMN started_utc TEXT",
+             "ALTER TABLE campaign_items ADD COLUMN finished_utc TEXT",
+         }},
     };
     return all;
 }

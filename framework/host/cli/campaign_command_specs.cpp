@@ -1,0 +1,56 @@
+/// The options of `triaxcal campaign` (docs/campaigns.md, docs/cli.md).
+#include "cli/command_specs.hpp"
+
+namespace triaxcal::cli::specs {
+
+const command_spec& campaign() {
+    static const command_spec s = [] {
+        command_spec c{"campaign",
+                       "Qualification campaigns: run FILE (each DUT in turn, recorded in the lab "
+                       "store, then a summary), resume ID, list, show ID.",
+                       "ACTION [FILE|ID]",
+                       "run FILE | resume ID | list | show ID",
+                       "run FILE | resume ID | list | show ID",
+                       1,
+                       2,
+                       {db_option()}};
+        option_spec out;
+        out.name = "out";
+        out.kind = value_kind::output_dir;
+        out.value_name = "DIR";
+        out.help = "the campaign's directory (run; default campaigns/<id>-<UTC time>)";
+        c.options.push_back(out);
+        option_spec seed;
+        seed.name = "seed";
+        seed.kind = value_kind::count;
+        seed.value_name = "N";
+        seed.help = "seed of the first DUT's run, N+1 the second's, … (run; default 1)";
+        c.options.push_back(seed);
+        for (const auto& [name, help] : std::vector<std::pair<std::string, std::string>>{
+                 {"yes", "answer every prompt (the swaps, the mountings) at once"},
+                 {"realtime", "wait in wall-clock time"},
+                 {"quiet", "no info lines"},
+                 {"monte-carlo", "validate each point's uncertainty by Monte Carlo"}}) {
+            option_spec f;
+            f.name = name;
+            f.kind = value_kind::flag;
+            f.help = help;
+            c.options.push_back(f);
+        }
+        option_spec format;
+        format.name = "format";
+        format.value_name = "table|json";
+        format.help = "output format of list and show (default table)";
+        format.choices = {"table", "json"};
+        c.options.push_back(format);
+        option_spec op;
+        op.name = "operator";
+        op.value_name = "NAME";
+        op.help = "who records (default $TRIAXCAL_OPERATOR, else the login)";
+        c.options.push_back(op);
+        return c;
+    }();
+    return s;
+}
+
+}  // namespace triaxcal::cli::specs

@@ -1,0 +1,233 @@
+// `triaxcal campaign` (docs/campaigns.md): the command line around lab/campaign_runner.
+#include "cli/campaign_commands.hpp"
+
+#include <ctime>
+#include <iomanip>
+#include <iostream>
+
+#include "cli/command_specs.hpp"
+#include "cli/commands.hpp"
+#include "cli/summary.hpp"
+#include "lab/campaign_file.hpp"
+#include "lab/campaign_runner.hpp"
+#include "lab/campaign_store.hpp"
+#include "lab/campaign_summary.hpp"
+#include "recordset/sha256.hpp"
+#include "sequencer/resume_inputs.hpp"
+#include "sequencer/run_directory.hpp"
+#include "triaxcal/yaml_check.hpp"
+
+namespace triaxcal::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+void require_count(const arguments& a, std::size_t n, const std::string& what) {
+    if (a.positional.size() != n) throw usage_error(what);
+}
+
+/// Options that only `campaign run` takes.
+void refuse_run_options(const arguments& a, const std::string& action) {
+    for (const char* o : {"out", "seed"})
+        if (!a.option(o).empty())
+            throw usage_error("campaign " + action + " takes no --" + o +
+                              " (a campaign keeps its directory and seed)");
+}
+
+fs::path default_campaign_dir(const std::string& id) {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%S", &tm);
+    const std::string base = sequencer::sanitised_dir_name(id) + "-" + buf;
+    fs::path dir = fs::path("campaigns") / base;
+    for (int n = 2; fs::exists(fs::symlink_status(dir)); ++n)
+        dir = fs::path("campaigns") / (base + "-" + std::to_string(n));
+    return dir;
+}
+
+lab::campaign_settings settings_of(const arguments& a, std::istream& in, std::ostream& out,
+                                   std::ostream& err) {
+    lab::campaign_settings s;
+    s.console.assume_yes = a.flag("yes");
+    s.console.realtime = a.flag("realtime");
+    s.console.quiet = a.flag("quiet");
+    if (&in == &std::cin) s.console.input_fd = 0;
+    s.monte_carlo = a.flag("monte-carlo");
+    s.operator_name = a.option("operator");
+    s.print_run = [&out, &err](const sequencer::run_outcome& o, const fs::path& dir) {
+        if (o.result) print_summary(*o.result, out);
+        sequencer::print_run_end(o, dir, out, err);
+    };
+    return s;
+}
+
+nlohmann::json row_json(const lab::campaign_row& c) {
+    nlohmann::json items = nlohmann::json::array();
+    for (const auto& i : c.items)
+        items.push_back({{"position", i.position},
+                         {"asset", i.asset_id},
+                         {"dut_file", i.dut_file},
+                         {"status", i.status},
+                         {"verdict", i.verdict},
+                         {"calibration_id", i.calibration_id ? nlohmann::json(*i.calibration_id)
+                                                             : nlohmann::json(nullptr)},
+                         {"run_dir", i.run_dir},
+                         {"earlier_run_dirs", i.earlier_run_dirs},
+                         {"started_utc", i.started_utc},
+                         {"finished_utc", i.finished_utc},
+                         {"reason", i.reason}});
+    return {{"id", c.id},         {"name", c.name},
+            {"file", c.file},     {"file_sha256", c.file_sha256},
+            {"status", c.status}, {"started_utc", c.started_utc},
+            {"finished_utc", c.finished_utc},
+            {"out_dir", c.out_dir},
+            {"seed", c.seed},     {"items", items}};
+}
+
+std::size_t done_count(const lab::campaign_row& c) {
+    std::size_t n = 0;
+    for (const auto& i : c.items) n += i.status == "done";
+    return n;
+}
+
+[[noreturn]] void throw_exists(store::database& db, const lab::campaign_row& old) {
+    throw lab::campaign_refused(
+        "campaign " + old.id + " exists already in " + store::printable_locator(db.locator()) +
+        " (" + old.status + ", started " + old.started_utc + ", output " + old.out_dir + "); " +
+        (old.status == "finished" ? std::string("give the new campaign another id:")
+                                  : "`triaxcal campaign resume " + old.id +
+                                        "` continues it (or give a new campaign another id):") +
+        " nothing done");
+}
+
+/// Runs `body`; a campaign_refused is exit code 2 (nothing was done), like a usage error.
+int refusing(std::ostream& err, const std::function<int()>& body) {
+    try {
+        return body();
+    } catch (const lab::campaign_refused& e) {
+        err << "error: " << e.what() << '\n';
+        return sequencer::exit_invalid;
+    }
+}
+
+}  // namespace
+
+int campaign(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+             std::ostream& err) {
+    return with_arguments(specs::campaign(), args, out, err, [&](const arguments& a) {
+        const std::string action = a.positional[0];
+        const bool json = a.option("format") == "json";
+        if (action == "run") {
+            require_count(a, 2, "campaign run takes a campaign FILE");
+            registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+            // Everything is checked before the store is written or anything moves.
+            const lab::campaign_definition def = lab::read_campaign_file(a.positional[1], plugins);
+            auto db = store::database::open(a.option("db"));
+            const auto items = lab::resolve_campaign_items(*db, def);
+            lab::check_campaign_inputs(plugins, def, items);
+            return refusing(err, [&] {
+                if (const auto old = lab::find_campaign(*db, def.id)) throw_exists(*db, *old);
+                const fs::path dir =
+                    a.option("out").empty() ? default_campaign_dir(def.id) : fs::path(a.option("out"));
+                std::error_code ec;
+                const bool existed = fs::exists(dir, ec);
+                if (existed && fs::is_directory(dir, ec) && !fs::is_empty(dir, ec))
+                    throw lab::campaign_refused(dir.string() + " is not empty; a campaign starts "
+                                                "in a new or empty --out: nothing done");
+                lab::campaign_row row = lab::new_campaign(def, items, dir, a.number("seed", 1));
+                std::unique_ptr<lab::campaign_lock> lock;
+                try {
+                    lock = std::make_unique<lab::campaign_lock>(*db, def.id, dir);
+                    lab::create_campaign(*db, row);
+                } catch (...) {
+                    lock.reset();
+                    if (!existed) {  // leave nothing behind: the directory and its lock file
+                        fs::remove(dir / "campaign.lock", ec);
+                        fs::remove(dir, ec);
+                    }
+                    // Another process created it between the check and the insert.
+                    if (const auto other = lab::find_campaign(*db, def.id)) throw_exists(*db, *other);
+                    throw;
+                }
+                out << "triaxcal " << TRIAXCAL_VERSION << ": campaign " << def.id
+                    << (def.name.empty() ? "" : " \"" + def.name + "\"") << ", " << items.size()
+                    << (items.size() == 1 ? " DUT" : " DUTs") << ", output " << row.out_dir
+                    << ", store " << store::printable_locator(db->locator()) << '\n';
+                return lab::run_campaign(*db, plugins, def, row, settings_of(a, in, out, err), in,
+                                         out, err);
+            });
+        }
+        if (action == "resume") {
+            require_count(a, 2, "campaign resume takes a campaign ID");
+            refuse_run_options(a, "resume");
+            auto db = store::database::open(a.option("db"));
+            lab::campaign_row row = lab::require_campaign(*db, a.positional[1]);
+            return refusing(err, [&] {
+                if (row.status == "finished") {
+                    out << "campaign " << row.id << " is finished (" << row.finished_utc
+                        << "); nothing to resume\n";
+                    lab::print_campaign_summary(lab::summarise_campaign(row), out);
+                    return lab::campaign_exit_code(row);
+                }
+                registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+                const std::string text = yaml_check::read_text(row.file);
+                if (recordset::sha256_hex(text) != row.file_sha256)
+                    throw lab::campaign_refused(
+                        row.file + " has changed since campaign " + row.id +
+                        " started (its SHA-256 differs from the one recorded): restore it to "
+                        "resume the campaign as it was planned; nothing done");
+                const lab::campaign_definition def = lab::parse_campaign(text, row.file, plugins);
+                lab::campaign_lock lock(*db, row.id, row.out_dir);
+                row = lab::require_campaign(*db, row.id);  // as it is now that it is ours
+                lab::set_campaign_status(*db, row.id, "running");
+                out << "triaxcal " << TRIAXCAL_VERSION << ": resuming campaign " << row.id << ", "
+                    << done_count(row) << " of " << row.items.size() << " DUTs done, output "
+                    << row.out_dir << '\n';
+                return lab::run_campaign(*db, plugins, def, row, settings_of(a, in, out, err), in,
+                                         out, err);
+            });
+        }
+        if (action == "list") {
+            require_count(a, 1, "campaign list takes no argument");
+            refuse_run_options(a, "list");
+            auto db = store::database::open(a.option("db"));
+            const auto all = lab::list_campaigns(*db);
+            if (json) {
+                nlohmann::json j = nlohmann::json::array();
+                for (const auto& c : all) j.push_back(row_json(c));
+                out << j.dump(2) << '\n';
+                return static_cast<int>(sequencer::exit_pass);
+            }
+            out << std::left << std::setw(24) << "id" << std::setw(10) << "status" << std::setw(12)
+                << "done" << std::setw(22) << "started" << "output\n";
+            for (const auto& c : all)
+                out << std::setw(24) << c.id << std::setw(10) << c.status << std::setw(12)
+                    << (std::to_string(done_count(c)) + "/" + std::to_string(c.items.size()))
+                    << std::setw(22) << c.started_utc << c.out_dir << '\n';
+            return static_cast<int>(sequencer::exit_pass);
+        }
+        if (action == "show") {
+            require_count(a, 2, "campaign show takes a campaign ID");
+            refuse_run_options(a, "show");
+            auto db = store::database::open(a.option("db"));
+            const lab::campaign_row row = lab::require_campaign(*db, a.positional[1]);
+            if (json) {
+                out << row_json(row).dump(2) << '\n';
+                return static_cast<int>(sequencer::exit_pass);
+            }
+            out << "campaign " << row.id << (row.name.empty() ? "" : " \"" + row.name + "\"") << ": "
+                << row.status << ", started " << row.started_utc
+                << (row.finished_utc.empty() ? "" : ", ended " + row.finished_utc) << "\n  file "
+                << row.file << "\n  output " << row.out_dir << ", seed " << row.seed << '\n';
+            lab::print_campaign_summary(lab::summarise_campaign(row), out);
+            return static_cast<int>(sequencer::exit_pass);
+        }
+        throw usage_error("unknown campaign action \"" + action +
+                          "\": expected run, resume, list or show");
+    });
+}
+
+}  // namespace triaxcal::cli
