@@ -149,8 +149,8 @@ void read_campaign(checker& c, const YAML::Node& root, const fs::path& base, cam
     if (const auto f = m.get("limits")) {
         procedure::read_limits(c, *f, d.limits);
         d.limits_given = true;
-        if (f->value.IsMap() && !d.limits.main_tolerance_percent &&
-            !d.limits.transverse_max_percent && !d.limits.offset_max && c.count() == 0)
+        if (f->value.IsMap() && !f->value["main_tolerance_percent"] &&
+            !f->value["transverse_max_percent"] && !f->value["offset_max"])
             c.report(*f, "names no limit: give main_tolerance_percent, transverse_max_percent or "
                          "offset_max");
     }

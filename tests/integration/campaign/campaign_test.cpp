@@ -81,7 +81,7 @@ TEST_P(campaign_cli, a_whole_campaign_records_each_dut_and_summarises_them) {
     std::map<std::pair<double, int>, std::vector<double>> values;
     for (const char* d : {"01-M-1", "02-M-2", "03-M-3"}) {
         const auto res = it::read_json(out / d / "results.json");
-        EXPECT_EQ(res["dut_id"], std::string(d).substr(3)) << d;
+        EXPECT_EQ(res["dut"]["id"], std::string(d).substr(3)) << d;  // the asset id, from a shared DUT file too
         for (const auto& p : res["points"])
             for (int a = 0; a < 3; ++a)
                 values[{p["frequency_hz"].get<double>(), a}].push_back(p["sensitivity"][a][a].get<double>());

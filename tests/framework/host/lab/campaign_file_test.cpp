@@ -95,12 +95,13 @@ colour: red
           f + ":4:23: duts[0].dut: file not found",
           f + ":5:5: duts[1]: asset A-1 is listed twice",
           f + ":6:5: duts[2]: expected an asset id or {asset: ID, dut: FILE}",
-          f + ":7:14: duts[3].asset: must not be empty",
-          f + ":8:20: dut_files.MEMS-3: file not found",
+          f + ":7:13: duts[3].asset: must not be empty",
+          f + ":8:21: dut_files.MEMS-3: file not found",
           f + ":9:12: procedure: a Lua procedure cannot run a campaign",
           f + ":11:34: limits.main_tolerance_percent:",
-          f + ":11:66: limits.decision_rule:",
-          f + ":12:16: reports[1]: unknown report",
+          f + ":11:53: limits.decision_rule:",
+          f + ":11:76: limits.guard_factor: a guard factor needs decision_rule: guarded",
+          f + ":12:17: reports[1]: unknown report 'pdff'; did you mean 'pdf'?",
           f + ":13:1: colour: unknown key"})
         EXPECT_NE(m.find(want), std::string::npos) << want << "\n--- got:\n" << m;
 }
