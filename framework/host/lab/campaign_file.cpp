@@ -30,17 +30,13 @@ std::optional<std::string> non_empty_string(checker& c, const field& f) {
     return s;
 }
 
-/// A procedure: YAML (*.yaml, *.yml) for now; a Lua one is refused with the reason.
+/// A procedure: YAML (*.yaml, *.yml) or Lua (*.lua).
 void read_procedure_file(checker& c, const field& f, const fs::path& base, campaign_definition& d) {
     d.procedure = procedure::read_relative_file(c, f, base);
     if (d.procedure.empty()) return;
     const std::string ext = fs::path(d.procedure).extension().string();
-    if (ext == ".lua")
-        c.report(f, "a Lua procedure cannot run a campaign's DUTs one by one (it decides its own "
-                    "DUTs and limits; procedures/qualification.lua is the Lua way to qualify a "
-                    "batch); name a YAML procedure");
-    else if (ext != ".yaml" && ext != ".yml")
-        c.report(f, "expected a YAML procedure (*.yaml), got " + d.procedure);
+    if (ext != ".yaml" && ext != ".yml" && ext != ".lua")
+        c.report(f, "expected a YAML (*.yaml) or Lua (*.lua) procedure, got " + d.procedure);
 }
 
 void read_duts(checker& c, const field& f, const fs::path& base, campaign_definition& d) {

@@ -14,6 +14,7 @@
 
 #include "lab/calibrations.hpp"
 #include "lab/campaign_summary.hpp"
+#include "lua/procedure_runner.hpp"
 #include "procedure/loader.hpp"
 #include "recordset/sha256.hpp"
 #include "sequencer/resume_inputs.hpp"
@@ -139,10 +140,47 @@ void record_item(store::database& db, const campaign_row& row, campaign_item_row
     i.status = "done";
 }
 
-bool resumable(const registry::plugin_registry& plugins, const fs::path& dir, std::string& why) {
+bool is_lua(const campaign_definition& def) { return fs::path(def.procedure).extension() == ".lua"; }
+
+/// A Lua procedure's run of one DUT, with the campaign's limits and reports.
+lua::procedure_request lua_request(const campaign_definition& def, const std::string& dut) {
+    lua::procedure_request r;
+    r.script = def.procedure;
+    r.bench_override = def.bench;
+    r.dut_overrides = {dut};
+    r.library_directory = lua::default_library_directory();
+    if (def.limits_given) r.limits_override = def.limits;
+    if (def.reports_given) r.reports_override = def.reports;
+    return r;
+}
+
+/// The Lua outcome of a one-DUT run as a run's, for the same end lines.
+sequencer::run_outcome as_run_outcome(const lua::procedure_outcome& lo) {
+    sequencer::run_outcome o;
+    o.code = lo.code;
+    if (!lo.duts.empty()) {
+        o.result = lo.duts.front().result;
+        o.reports_written = lo.duts.front().report_failures.empty();
+        o.records = lo.duts.front().records;
+    }
+    if (!lo.message.empty()) o.records = lo.records;
+    o.message = lo.message;
+    o.bench_safe = lo.bench_safe;
+    o.unsafe_reason = lo.unsafe_reason;
+    o.end_note = lo.end_note;
+    return o;
+}
+
+bool resumable(const registry::plugin_registry& plugins, const campaign_definition& def,
+               const fs::path& dir, std::string& why) {
     std::error_code ec;
     if (!fs::is_regular_file(dir / "recordset.yaml", ec)) {
         why = "holds no record set";
+        return false;
+    }
+    if (is_lua(def)) {
+        why = "is a Lua procedure's run, which cannot be resumed (a script decides its steps as "
+              "it runs)";
         return false;
     }
     try {
@@ -179,7 +217,7 @@ campaign_row new_campaign(const campaign_definition& def, const std::vector<camp
     return r;
 }
 
-void check_campaign_inputs(const registry::plugin_registry& plugins, const campaign_definition& def,
+void check_campaign_inputs(registry::plugin_registry& plugins, const campaign_definition& def,
                            const std::vector<campaign_item>& items) {
     std::vector<diagnostic> diags;
     std::vector<std::string> seen;  // one check per distinct DUT file: the rest is the same
@@ -187,6 +225,10 @@ void check_campaign_inputs(const registry::plugin_registry& plugins, const campa
         if (std::find(seen.begin(), seen.end(), i.dut_file) != seen.end()) continue;
         seen.push_back(i.dut_file);
         try {
+            if (is_lua(def)) {
+                (void)lua::plan_procedure(plugins, lua_request(def, i.dut_file));  // plan mode
+                continue;
+            }
             sequencer::run_inputs in =
                 sequencer::load_run_inputs(plugins, def.procedure, def.bench, i.dut_file);
             apply_campaign(def, in);
@@ -297,7 +339,7 @@ int run_campaign(store::database& db, registry::plugin_registry& plugins,
                 record_item(db, row, item, old, s, out);
                 continue;
             }
-            if (resumable(plugins, old, why)) {
+            if (resumable(plugins, def, old, why)) {
                 dir = old;
                 resume = true;
                 out << "  resuming the interrupted run in " << dir.string() << '\n';
@@ -322,6 +364,36 @@ int run_campaign(store::database& db, registry::plugin_registry& plugins,
                            (resume ? " again (its run resumes)" : ""));
         } catch (const aborted& e) {
             return stop(sequencer::exit_aborted, std::string("aborted: ") + e.what());
+        }
+        if (is_lua(def)) {
+            const std::string dut = dut_file_for(item.dut_file, item.asset_id, out_dir);
+            const lua::procedure_request r = lua_request(def, dut);
+            const lua::procedure_plan plan = lua::plan_procedure(plugins, r);
+            sequencer::run_settings rs;
+            rs.console = s.console;
+            rs.monte_carlo = s.monte_carlo;
+            rs.out_dir = dir;
+            rs.seed = row.seed + static_cast<unsigned long long>(item.position) - 1;
+            item.run_dir = dir.string();
+            item.started_utc = store::now_utc();
+            item.status = "running";
+            start_item(db, row.id, item);
+            out << "  " << plan.step_count() << " steps, " << plan.bench_time_s()
+                << " s of bench time (planned), seed " << rs.seed << ", output " << dir.string() << '\n';
+            const sequencer::run_outcome outcome =
+                as_run_outcome(lua::run_procedure(plugins, r, plan, rs, in, out, err));
+            if (s.print_run) s.print_run(outcome, dir);
+            if (!fs::is_regular_file(dir / "results.json", ec))
+                return stop(outcome.code == sequencer::exit_pass || outcome.code == sequencer::exit_fail
+                                ? static_cast<int>(sequencer::exit_error)
+                                : outcome.code,
+                            "the run of " + item.asset_id + " did not finish (its records are kept in " +
+                                dir.string() + ")");
+            if (outcome.code != sequencer::exit_pass && outcome.code != sequencer::exit_fail)
+                worst_error = outcome.code;
+            record_item(db, row, item, dir, s, out);
+            if (!outcome.bench_safe) return stop(sequencer::exit_unsafe, "the bench may not be safe");
+            continue;
         }
         sequencer::run_inputs inputs;
         sequencer::run_settings rs;

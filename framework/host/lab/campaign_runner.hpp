@@ -39,8 +39,8 @@ campaign_row new_campaign(const campaign_definition& def, const std::vector<camp
                           const std::filesystem::path& out_dir, unsigned long long seed);
 
 /// Loads every item's procedure, bench and DUT with the campaign's limits and reports, as a run
-/// would: every problem of every item as one validation_error, before anything is written.
-void check_campaign_inputs(const registry::plugin_registry& plugins, const campaign_definition& def,
+/// would (a Lua procedure: in plan mode, as `validate` does): every problem of every item as one validation_error, before anything is written.
+void check_campaign_inputs(registry::plugin_registry& plugins, const campaign_definition& def,
                            const std::vector<campaign_item>& items);
 
 /// Holds a campaign for one process: an exclusive lock on OUT/campaign.lock and, on PostgreSQL,

@@ -50,8 +50,8 @@ void procedure_api::begin_dut(std::size_t index, const source_location& at) {
     d->index = index;
     d->dut = &duts_[index];
     d->begun_at = at;
-    d->limits = meta_.limits;
-    d->reports = meta_.reports;
+    d->limits = request_.limits_override ? *request_.limits_override : meta_.limits;
+    d->reports = request_.reports_override ? *request_.reports_override : meta_.reports;
     const bool batch = duts_.size() > 1;
     if (plan_mode()) {
         const auto daq = bench_.roles.find("daq");
@@ -190,6 +190,7 @@ std::vector<value> procedure_api::report(const arguments& a) {
     procedure::read_reports(c, m, plugins_, p);
     relocate(diags, 0, at);
     if (!diags.empty()) throw validation_error(diags);
+    if (request_.reports_override) return {};  // a campaign's reports stand
     const procedure::report_spec& r = p.reports.front();  // the named one (json is added after)
     const auto named = [&](const std::vector<procedure::report_spec>& list) {
         return std::any_of(list.begin(), list.end(),
@@ -212,6 +213,7 @@ std::vector<value> procedure_api::set_limits(const arguments& a) {
     procedure::read_limits(c, {YAML::Node(), to_yaml(a.table(1)), "limits"}, l);
     relocate(diags, 0, at);
     if (!diags.empty()) throw validation_error(diags);
+    if (request_.limits_override) return {};  // a campaign's limits stand
     meta_.limits = l;
     if (current_) current_->limits = l;
     return {};

@@ -30,6 +30,10 @@ struct procedure_request {
     std::vector<std::pair<std::string, std::string>> settings;  ///< --set NAME=VALUE → params
     limits resource_limits;                   ///< instruction budget and memory cap
     std::filesystem::path library_directory;  ///< include() looks here after the script's dir
+    /// A campaign's acceptance limits and reports (docs/campaigns.md): when set, they replace
+    /// whatever the script declares (procedure{limits=, reports=}, limits{}, report()).
+    std::optional<procedure::limits_spec> limits_override;
+    std::optional<std::vector<procedure::report_spec>> reports_override;
 };
 
 /// How one DUT of a run ended.

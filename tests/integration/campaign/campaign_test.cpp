@@ -6,10 +6,14 @@
 
 #include <cmath>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <set>
 
+#include <soci/soci.h>
+
 #include "run_helpers.hpp"
+#include "store/database.hpp"
 #include "store_fixture.hpp"
 
 namespace triaxcal::test {
@@ -227,6 +231,98 @@ TEST_P(campaign_cli, killed_mid_dut_it_resumes_with_nothing_repeated_or_lost) {
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.out.find("is finished"), std::string::npos) << r.out;
     EXPECT_EQ(calibration_rows(), 3);
+}
+
+/// Puts item `position` back to "running" in `run_dir` and deletes its calibration: the state a
+/// kill leaves between the item starting (or its run finishing) and its calibration's commit.
+void interrupt_item(const std::string& locator, int position, const std::string& run_dir) {
+    auto db = store::database::open(locator);
+    soci::session& s = db->session();
+    long long cal = 0;
+    s << "SELECT calibration_id FROM campaign_items WHERE campaign_id = 'Q-1' AND position = :p",
+        soci::use(position), soci::into(cal);
+    s << "UPDATE campaign_items SET status = 'running', verdict = NULL, calibration_id = NULL, "
+         "run_dir = :d WHERE campaign_id = 'Q-1' AND position = :p",
+        soci::use(run_dir), soci::use(position);
+    s << "DELETE FROM calibration_points WHERE calibration_id = :c", soci::use(cal);
+    s << "DELETE FROM calibrations WHERE id = :c", soci::use(cal);
+    s << "UPDATE campaigns SET status = 'aborted' WHERE id = 'Q-1'";
+}
+
+TEST_P(campaign_cli, a_run_finished_but_not_recorded_is_recorded_not_repeated) {
+    const fs::path out = dir / "out";
+    auto r = triaxcal_cli({"campaign", "run", (dir / "campaign.yaml").string(), "--yes", "--quiet",
+                           "--db", locator, "--out", out.string()});
+    ASSERT_EQ(r.code, 1) << r.err;
+    const std::string results_before = it::read_json(out / "02-M-2" / "results.json").dump();
+    interrupt_item(locator, 2, fs::absolute(out / "02-M-2").lexically_normal().string());
+    EXPECT_EQ(calibration_rows(), 2);
+    r = triaxcal_cli({"campaign", "resume", "Q-1", "--yes", "--quiet", "--db", locator});
+    ASSERT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("finished before the interruption; recording it"), std::string::npos) << r.out;
+    EXPECT_EQ(it::read_json(out / "02-M-2" / "results.json").dump(), results_before);  // not re-run
+    EXPECT_FALSE(fs::exists(out / "02-M-2-2"));
+    EXPECT_EQ(calibration_rows(), 3);
+}
+
+TEST_P(campaign_cli, a_directory_that_cannot_be_resumed_is_kept_and_the_dut_run_afresh) {
+    const fs::path out = dir / "out";
+    auto r = triaxcal_cli({"campaign", "run", (dir / "campaign.yaml").string(), "--yes", "--quiet",
+                           "--db", locator, "--out", out.string()});
+    ASSERT_EQ(r.code, 1) << r.err;
+    // Killed as it started: a directory holding a lock file and no record set.
+    const fs::path stale = fs::absolute(out / "03-M-3-stale").lexically_normal();
+    fs::create_directories(stale);
+    std::ofstream(stale / "run.lock") << "12345\n";
+    interrupt_item(locator, 3, stale.string());
+    r = triaxcal_cli({"campaign", "resume", "Q-1", "--yes", "--quiet", "--db", locator});
+    ASSERT_EQ(r.code, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find(stale.string() + " holds no record set: kept as it is"), std::string::npos) << r.out;
+    EXPECT_TRUE(fs::exists(stale / "run.lock"));
+    // 03-M-3 (the first attempt's name) is taken, so the new run goes to 03-M-3-2.
+    EXPECT_TRUE(fs::exists(out / "03-M-3-2" / "results.json"));
+    EXPECT_EQ(calibration_rows(), 3);
+    r = triaxcal_cli({"campaign", "show", "Q-1", "--db", locator, "--format", "json"});
+    const auto shown = nlohmann::json::parse(r.out);
+    const auto& earlier = shown["items"][2]["earlier_run_dirs"];
+    EXPECT_NE(std::find(earlier.begin(), earlier.end(), stale.string()), earlier.end()) << earlier;
+    EXPECT_EQ(shown["items"][2]["verdict"], "fail");
+}
+
+TEST_P(campaign_cli, a_lua_batch_records_each_registered_dut) {
+    auto r = triaxcal_cli({"asset", "import", it::source("examples/assets/assets.csv"), "--db", locator});
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = triaxcal_cli({"run", it::source("procedures/qualification.lua"), "--yes", "--quiet", "--db",
+                      locator, "--out", (dir / "lua").string()});
+    ASSERT_LE(r.code, 1) << r.out << r.err;
+    EXPECT_NE(r.out.find("recorded calibration 1 of asset MEMS-SIM-0001"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("note: DUT PIEZO-SIM-0003 is not an asset"), std::string::npos) << r.out;
+    r = triaxcal_cli({"asset", "show", "MEMS-SIM-0001", "--db", locator, "--format", "json"});
+    EXPECT_EQ(nlohmann::json::parse(r.out)["calibrations"].size(), 1u);
+}
+
+TEST_P(campaign_cli, a_lua_procedure_runs_each_dut_under_the_campaigns_limits) {
+    // qualification.lua declares limits{main_tolerance_percent = 3}: M-3 (S_yy 5 % low) would
+    // fail; the campaign's ±6 % replaces them, so both pass.
+    std::ofstream(dir / "lua-campaign.yaml")
+        << "format: triaxcal-campaign/1\nid: Q-LUA\n"
+           "duts:\n  - M-1\n  - {asset: M-3, dut: low-syy.yaml}\n"
+           "dut_files:\n  MEMS-3A: " << it::source("examples/duts/mems-sim.yaml") << "\n"
+           "procedure: " << it::source("procedures/qualification.lua") << "\nbench: "
+        << it::source("examples/benches/sim.yaml") << "\n"
+           "limits: {main_tolerance_percent: 6, transverse_max_percent: 2.5}\n";
+    const fs::path out = dir / "out";
+    auto r = triaxcal_cli({"campaign", "run", (dir / "lua-campaign.yaml").string(), "--yes", "--quiet",
+                           "--db", locator, "--out", out.string()});
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    const auto m3 = it::read_json(out / "02-M-3" / "results.json");
+    EXPECT_EQ(m3["dut"]["id"], "M-3");
+    EXPECT_EQ(m3["verdict"], "pass");
+    const auto summary = it::read_json(out / "campaign-summary.json");
+    EXPECT_EQ(summary["done"], 2);
+    EXPECT_EQ(summary["verdicts"]["pass"], 2);
+    auto s = triaxcal_cli({"asset", "show", "M-3", "--db", locator, "--format", "json"});
+    EXPECT_EQ(nlohmann::json::parse(s.out)["calibrations"].size(), 1u);
 }
 
 INSTANTIATE_TEST_SUITE_P(engines, campaign_cli,

@@ -84,7 +84,7 @@ duts:
   - [1, 2]
   - {asset: ""}
 dut_files: {MEMS-3: missing.yaml}
-procedure: ../../procedures/qualification.lua
+procedure: ../../procedures/qualification.txt
 bench: ../benches/sim.yaml
 limits: {main_tolerance_percent: -3, decision_rule: lenient, guard_factor: 1}
 reports: [json, pdff]
@@ -97,7 +97,7 @@ colour: red
           f + ":6:5: duts[2]: expected an asset id or {asset: ID, dut: FILE}",
           f + ":7:13: duts[3].asset: must not be empty",
           f + ":8:21: dut_files.MEMS-3: file not found",
-          f + ":9:12: procedure: a Lua procedure cannot run a campaign",
+          f + ":9:12: procedure: file not found",
           f + ":11:34: limits.main_tolerance_percent:",
           f + ":11:53: limits.decision_rule:",
           f + ":11:76: limits.guard_factor: a guard factor needs decision_rule: guarded",
@@ -119,6 +119,10 @@ TEST(campaign_file, missing_keys_wrong_format_and_bad_yaml_are_refused) {
                     "bench: ../benches/sim.yaml\nlimits: {decision_rule: simple}\n");
     EXPECT_NE(m.find(f + ":3:7: duts: expected at least one asset"), std::string::npos) << m;
     EXPECT_NE(m.find(f + ":6:9: limits: names no limit"), std::string::npos) << m;
+    m = messages_of("format: triaxcal-campaign/1\nid: q\nduts: [A]\nprocedure: ../assets/assets.csv\n"
+                    "bench: ../benches/sim.yaml\n");
+    EXPECT_NE(m.find(f + ":4:12: procedure: expected a YAML (*.yaml) or Lua (*.lua) procedure"),
+              std::string::npos) << m;
     m = messages_of("format: triaxcal-campaign/1\nid: q\nduts: {query: {}}\nprocedure: "
                     "qualification-sweep.yaml\nbench: ../benches/sim.yaml\n");
     EXPECT_NE(m.find(f + ":3:15: duts.query: a query needs at least one of"), std::string::npos) << m;

@@ -271,3 +271,41 @@ TEST(decision_rules, normal_cdf_matches_tabulated_values) {
     EXPECT_NEAR(sequencer::normal_cdf(-3), 0.0013498980316300945266518147676, 1e-15);
     EXPECT_NEAR(sequencer::normal_cdf(1.959963984540054), 0.975, 1e-15);
 }
+
+TEST(limits, offsets_are_checked_against_offset_max_with_the_fits_uncertainty) {
+    procedure::limits_spec l;
+    l.offset_max = 0.2;
+    l.rule = procedure::decision_rule::guarded;
+    l.guard_factor = 1;
+    auto r = one_point(1.0, 0.0);
+    r.unit = "V per m/s^2";
+    auto& p = r.points[0];
+    static_response s;
+    s.offset = vec3{0.1, -0.15, 0.19};
+    s.parameters = {"q_x", "q_y", "q_z"};
+    // u(q_x) = 0.01, u(q_y) = 0.02, u(q_z) = 0.001: U = 0.02, 0.04, 0.002 (k = 2).
+    s.covariance = {1e-4, 0, 0, 0, 4e-4, 0, 0, 0, 1e-6};
+    p.static_fit = s;
+    sequencer::apply_limits(r, l, 1.0);
+    ASSERT_EQ(r.conformity.size(), 3u);
+    EXPECT_EQ(r.conformity[0].quantity, "q_x");
+    EXPECT_EQ(r.conformity[0].unit, "V");
+    EXPECT_DOUBLE_EQ(r.conformity[0].expanded, 0.02);
+    EXPECT_EQ(r.conformity[0].outcome, verdict::pass);  // 0.1 inside [-0.18, 0.18]
+    // |−0.15| with U 0.04: acceptance [−0.16, 0.16] → pass; 0.19 with U 0.002: [−0.198, 0.198] → pass.
+    EXPECT_EQ(r.conformity[1].outcome, verdict::pass);
+    EXPECT_EQ(r.conformity[2].outcome, verdict::pass);
+    EXPECT_EQ(r.outcome, verdict::pass);
+    p.static_fit->offset = vec3{0.1, -0.17, 0.0};  // −0.17 beyond −0.16
+    sequencer::apply_limits(r, l, 1.0);
+    EXPECT_EQ(r.conformity[1].outcome, verdict::fail);
+    EXPECT_EQ(r.outcome, verdict::fail);
+    ASSERT_EQ(r.notes.size(), 1u);
+    EXPECT_NE(r.notes[0].find("q_y = -0.17"), std::string::npos) << r.notes[0];
+    EXPECT_NE(r.notes[0].find("offset limit ±0.2 V"), std::string::npos) << r.notes[0];
+    // No offset determined (an AC-coupled DUT): inconclusive, not pass.
+    p.static_fit.reset();
+    sequencer::apply_limits(r, l, 1.0);
+    EXPECT_EQ(r.outcome, verdict::inconclusive);
+    EXPECT_TRUE(r.conformity.empty());
+}
