@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <ostream>
@@ -107,7 +108,8 @@ lab::asset asset_from_options(const arguments& a) {
     x.sensitivity_unit = a.option("sensitivity-unit");
     std::string field;
     if (const std::string p = lab::asset_problem(x, &field); !p.empty()) {
-        const std::string option = field == "id" ? "ID" : "--" + field;
+        std::string option = field == "id" ? "ID" : "--" + field;
+        std::replace(option.begin(), option.end(), '_', '-');  // interval_policy: --interval-policy
         throw usage_error("asset add: " + option + ": " + p);
     }
     return x;

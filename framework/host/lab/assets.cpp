@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 #include <soci/soci.h>
 
+#include "lab/intervals.hpp"
 #include "triaxcal/yaml_check.hpp"
 
 namespace triaxcal::lab {
@@ -89,8 +90,9 @@ std::string asset_problem(const asset& a, std::string* field) {
         return bad("kind", "expected dut or reference, got \"" + a.kind + "\"");
     if (a.interval_days && *a.interval_days <= 0)
         return bad("interval_days", "must be a positive number of days");
-    if (!a.interval_policy.empty() && !is_json(a.interval_policy))
-        return bad("interval_policy", "is not JSON text");
+    // The schedules' policy (lab/intervals.hpp): its kind, its fields and their ranges.
+    if (const std::string p = interval_policy_problem(a.interval_policy, a.interval_days); !p.empty())
+        return bad("interval_policy", p);
     if (!a.limits.empty() && !is_json(a.limits)) return bad("limits", "is not JSON text");
     return "";
 }

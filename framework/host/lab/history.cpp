@@ -62,6 +62,9 @@ std::optional<drift_fit> weighted_drift(const std::vector<double>& t, const std:
     const double intercept = (swtt * swy - swt * swty) / delta;  // at t0
     const double mean = swy / sw;
     f.relative_per_year = mean != 0 ? f.per_year / mean : 0;
+    f.mean_time_years = t0 + swt / sw;
+    f.at_mean_time = intercept + f.per_year * (swt / sw);
+    f.at_mean_time_standard = std::sqrt(1 / sw);
     if (n > 2) {
         double chi2 = 0;
         for (std::size_t i = 0; i < n; ++i) {

@@ -28,6 +28,12 @@ struct drift_fit {
     /// Birge ratio √(χ²/(n−2)) of the residuals (n > 2; 0 otherwise): well above 1, the scatter
     /// exceeds the stated uncertainties and u(b) understates the slope's uncertainty.
     double birge_ratio = 0;
+    /// The line's point at the weighted mean time t̄ = Σwt/Σw (years since 1970): S(t̄) and its
+    /// standard uncertainty 1/√Σw, uncorrelated with b there (the control-chart policy predicts
+    /// S(t) = S(t̄) + b·(t − t̄) from them).
+    double mean_time_years = 0;
+    double at_mean_time = 0;
+    double at_mean_time_standard = 0;
 };
 
 /// The fit of points (t_years, y, u), or nothing when fewer than two distinct times or any u is

@@ -36,7 +36,7 @@ lab::asset make_asset(const std::string& id, const std::string& kind = "dut") {
     a.owner = "plant-1";
     a.location = "hall-2";
     a.interval_days = 365;
-    a.interval_policy = R"({"policy":"fixed","days":365})";
+    a.interval_policy = R"({"policy":"fixed","interval_days":365})";
     a.nominal_sensitivity = 0.102;
     a.sensitivity_unit = "V per m/s^2";
     return a;
@@ -89,7 +89,7 @@ TEST_P(store_test, assets_round_trip_and_list_in_id_order) {
     EXPECT_EQ(all[0].kind, "reference");
     EXPECT_EQ(all[1].serial, "SN-B-2");
     EXPECT_EQ(all[1].interval_days, 365);
-    EXPECT_EQ(all[1].interval_policy, R"({"policy":"fixed","days":365})");
+    EXPECT_EQ(all[1].interval_policy, R"({"policy":"fixed","interval_days":365})");
     ASSERT_TRUE(all[1].nominal_sensitivity);
     EXPECT_DOUBLE_EQ(*all[1].nominal_sensitivity, 0.102);
     EXPECT_FALSE(all[1].retired);
