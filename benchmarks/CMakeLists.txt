@@ -14,3 +14,5 @@ add_dependencies(bench_steps triaxcal_runtime)  # runs procedures: host and plug
 target_include_directories(bench_reports PRIVATE ${PROJECT_SOURCE_DIR}/plugins/reports/support/test)
 target_compile_definitions(bench_reports PRIVATE TRIAXCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
 add_dependencies(bench_reports json csv dcc html pdf)
+# bench_due fills its store with SOCI's bulk statements.
+target_link_libraries(bench_due PRIVATE SOCI::soci)

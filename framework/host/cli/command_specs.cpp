@@ -186,7 +186,8 @@ const command_spec& version() {
 
 std::vector<const command_spec*> all() {
     return {&run(),     &validate(), &analyze(), &budget(), &compare(), &report(),
-            &plugins(), &version(),  &asset(),   &history(), &db()};
+            &plugins(), &version(),  &asset(),   &history(), &db(),
+            &due()};
 }
 
 const command_spec* find(const std::string& name) {

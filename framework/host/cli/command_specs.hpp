@@ -18,6 +18,7 @@ const command_spec& version();
 const command_spec& asset();
 const command_spec& history();
 const command_spec& db();
+const command_spec& due();  // cli/schedule_commands.cpp
 /// --db PATH|URL, as every lab-store command takes it.
 option_spec db_option();
 /// The options `run` takes to record its calibration in the lab store (--db, --state).

@@ -13,6 +13,7 @@
 #include "cli/command_specs.hpp"
 #include "cli/lab_commands.hpp"
 #include "cli/lua_commands.hpp"
+#include "cli/schedule_commands.hpp"
 #include "cli/summary.hpp"
 #include "triaxcal/yaml_check.hpp"
 #include "procedure/loader.hpp"
@@ -67,6 +68,8 @@ commands:
       an asset's main sensitivities over time with U, and their drift per year
   db migrate | db status | db record RUN_DIR [--state as-found|as-left]
       the lab store's schema, and recording a finished run's calibration
+  due [--within 30d|12w] [--format table|json]
+      the assets due or overdue for recalibration, their last result and what set the date
 
 exit codes: 0 pass (or conditional pass, inconclusive, or no limits), 1 fail or conditional fail, 2 invalid input or command line, 3 aborted, 4 error,
   5 error and the bench may NOT be in its safe state
@@ -325,6 +328,7 @@ int main(const std::vector<std::string>& args, std::istream& in, std::ostream& o
     if (cmd == "asset") return asset(rest, out, err);
     if (cmd == "history") return history(rest, out, err);
     if (cmd == "db") return db(rest, out, err);
+    if (cmd == "due") return due(rest, out, err);  // cli/schedule_commands.cpp
     if (cmd == "version" || cmd == "--version") {
         return with_arguments(specs::version(), rest, out, err, [&](const arguments&) {
             out << "triaxcal " << TRIAXCAL_VERSION << '\n';

@@ -106,6 +106,22 @@ const command_spec& db() {
     return s;
 }
 
+const command_spec& due() {
+    static const command_spec s{
+        "due",
+        "The assets due or overdue for recalibration (not retired), with their last result and the "
+        "policy and reason that set the date.",
+        "",
+        "",
+        "[--within 30d|12w] [--format table|json]",
+        0,
+        0,
+        {db_option(), format_option(),
+         text_option("within", "Nd|Nw",
+                     "also those due within N days (d) or weeks (w) from now (default 0d: due now)")}};
+    return s;
+}
+
 const std::vector<option_spec>& run_recording() {
     static const std::vector<option_spec> options = {db_option(), state_option()};
     return options;

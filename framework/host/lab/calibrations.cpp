@@ -11,6 +11,7 @@
 #include <random>
 
 #include "lab/assets.hpp"
+#include "lab/due.hpp"
 #include "recordset/recordset_io.hpp"
 #include "recordset/sha256.hpp"
 #include "triaxcal/results_json.hpp"
@@ -225,6 +226,8 @@ long long record_calibration(store::database& db, const calibration_record& c,
             phase = np.value, phase_ind = np.ind, phase_u = npu.value, phase_u_ind = npu.ind;
             st.execute(true);
         }
+        // The asset's next due date (and an in-use reference's), in the same transaction.
+        schedule_after_calibration(db, c);
         if (before_commit) before_commit();
         t.commit();
         return id;

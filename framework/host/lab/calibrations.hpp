@@ -66,7 +66,8 @@ calibration_record describe_run(const std::filesystem::path& dir, const std::str
 /// The person recording: $TRIAXCAL_OPERATOR, else the login name.
 std::string default_operator();
 
-/// Records `c` (its row and its points in one transaction) and returns its id. Throws error when
+/// Records `c` (its row, its points and the asset's next due date — lab/due.hpp — in one
+/// transaction) and returns its id. Throws error when
 /// its asset is unknown or retired, or these results are recorded already (naming that
 /// calibration); nothing is written then. `before_commit` (crash tests) runs inside the
 /// transaction once every row is written.

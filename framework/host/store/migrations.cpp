@@ -117,6 +117,21 @@ const std::vector<migration_text>& texts() {
                   PRIMARY KEY (campaign_id, position),
                   UNIQUE (campaign_id, asset_id)))",
          }},
+        {{2, "the current due date of each asset, for `due` without a scan of the due dates"},
+         {
+             // The newest due_dates row of the asset (by set_utc, then id) and its due_utc,
+             // kept by lab/due.cpp in the transaction that writes the row.
+             "ALTER TABLE assets ADD COLUMN current_due_id {ref} REFERENCES due_dates (id)",
+             "ALTER TABLE assets ADD COLUMN current_due_utc TEXT",
+             "CREATE INDEX assets_current_due ON assets (retired, current_due_utc)",
+             // The few assets without a stored due date (recorded before version 2, never
+             // calibrated): `due` derives theirs.
+             "CREATE INDEX assets_unscheduled ON assets (id) "
+             "WHERE current_due_id IS NULL AND retired = 0",
+             "CREATE INDEX due_dates_newest ON due_dates (asset_id, set_utc, id)",
+             // In-use policies count the runs recorded after a calibration.
+             "CREATE INDEX calibrations_finished ON calibrations (finished_utc)",
+         }},
     };
     return all;
 }

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <set>
 
+#include "lab/history.hpp"
+#include "lab/intervals.hpp"
 #include "run_helpers.hpp"
 #include "store_fixture.hpp"
 
@@ -137,6 +139,89 @@ TEST_P(lab_store_cli, a_malformed_csv_or_an_unknown_asset_writes_nothing) {
     r = triaxcal_cli({"history", "NOPE", "--db", locator});
     EXPECT_EQ(r.code, 4);
     EXPECT_NE(r.err.find("no asset \"NOPE\" in the store"), std::string::npos) << r.err;
+}
+
+TEST_P(lab_store_cli, due_lists_what_is_due_with_its_last_result_and_reason) {
+    ASSERT_EQ(triaxcal_cli({"asset", "import", it::source("examples/assets/assets.csv"), "--db",
+                            locator}).code, 0);
+    const fs::path run = dir / "run";
+    auto r = triaxcal_cli({"run", it::source("procedures/method3-matrix.yaml"), "--yes", "--quiet",
+                           "--out", run.string(), "--db", locator});
+    ASSERT_EQ(r.code, 0) << r.err;
+    r = triaxcal_cli({"asset", "show", "MEMS-SIM-0001", "--db", locator, "--format", "json"});
+    const auto shown = nlohmann::json::parse(r.out);
+    const std::string finished = shown["calibrations"][0]["finished_utc"];
+    const std::string verdict = shown["calibrations"][0]["verdict"];
+    const std::string due_utc = lab::utc_text(lab::utc_seconds(finished) + 365 * 86400.0);
+
+    // Due now: the two assets never calibrated; the one just calibrated is not.
+    r = triaxcal_cli({"due", "--db", locator});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("PIEZO-SIM-0001"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("VIB-REF-01"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("MEMS-SIM-0001"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("never calibrated: due now"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("2 assets due by "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" (2 overdue) in "), std::string::npos) << r.out;
+
+    // Within 400 days: the calibrated one too, with its last result and the reason.
+    r = triaxcal_cli({"due", "--within", "400d", "--db", locator, "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_EQ(j["assets"].size(), 3u) << r.out;
+    const auto& mems = j["assets"][2];
+    EXPECT_EQ(mems["asset"], "MEMS-SIM-0001");
+    EXPECT_EQ(mems["due_utc"], due_utc);
+    EXPECT_EQ(mems["overdue"], false);
+    EXPECT_EQ(mems["policy"], "fixed");
+    EXPECT_EQ(mems["reason"], "fixed: 365 d after the calibration of " + finished +
+                                  " (the asset's interval_days)");
+    EXPECT_EQ(mems["last"]["finished_utc"], finished);
+    EXPECT_EQ(mems["last"]["verdict"], verdict);
+    EXPECT_EQ(mems["last"]["state"], "as-found");
+    EXPECT_TRUE(j["assets"][0]["due_utc"].is_null());
+    EXPECT_TRUE(j["assets"][0]["last"].is_null());
+    r = triaxcal_cli({"due", "--within", "57w", "--db", locator});  // 399 days
+    EXPECT_NE(r.out.find("MEMS-SIM-0001"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(due_utc), std::string::npos) << r.out;
+
+    // A retired asset is not due.
+    ASSERT_EQ(triaxcal_cli({"asset", "retire", "PIEZO-SIM-0001", "--db", locator}).code, 0);
+    r = triaxcal_cli({"due", "--db", locator, "--format", "json"});
+    ASSERT_EQ(nlohmann::json::parse(r.out)["assets"].size(), 1u) << r.out;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["assets"][0]["asset"], "VIB-REF-01");
+}
+
+TEST_P(lab_store_cli, bad_within_values_and_interval_policies_are_refused_with_nothing_written) {
+    const std::string fresh = (dir / "never-created.db").string();
+    for (const std::string bad : {"30", "30days", "-1d", "1.5d", "d", "+3d", "0x1d", "36526d", "5218w", "3D", ""}) {
+        const auto r = triaxcal_cli({"due", "--within", bad, "--db", fresh});
+        EXPECT_EQ(r.code, 2) << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("--within"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(fs::exists(fresh));
+    EXPECT_EQ(triaxcal_cli({"due", "--within", "5217w", "--db", fresh}).code, 0);
+
+    auto r = triaxcal_cli({"asset", "add", "R-1", "--serial", "S", "--model", "M", "--kind",
+                           "reference", "--manufacturer", "A", "--owner", "O", "--location", "L",
+                           "--interval-policy", R"({"policy":"staircase","lengthen_factor":1.2})",
+                           "--db", locator});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("asset add: --interval-policy: staircase: needs \"shorten_factor\""),
+              std::string::npos)
+        << r.err;
+    const fs::path csv = dir / "policies.csv";
+    std::ofstream(csv) << "id,serial,model,kind,manufacturer,owner,location,interval_days,interval_policy\n"
+                          "A-1,SN1,M,dut,Acme,plant,hall,365,\"{\"\"policy\"\":\"\"fixed\"\"}\"\n"
+                          "A-2,SN2,M,dut,Acme,plant,hall,,\"{\"\"policy\"\":\"\"in-use\"\",\"\"max_runs\"\":0}\"\n";
+    r = triaxcal_cli({"asset", "import", csv.string(), "--db", locator});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find(csv.string() + ":3:32: interval_policy: in-use: \"max_runs\" must be a whole "
+                         "number of runs from 1"),
+              std::string::npos)
+        << r.err;
+    r = triaxcal_cli({"asset", "list", "--db", locator, "--format", "json", "--all"});
+    EXPECT_EQ(nlohmann::json::parse(r.out).size(), 0u);
 }
 
 INSTANTIATE_TEST_SUITE_P(engines, lab_store_cli,

@@ -1,4 +1,5 @@
 # Assets, calibrations and history on both engines (the store fixture of ../store), and the
-# asset CSV parser and drift fit on their own.
-triaxcal_add_test(lab_test SOURCES lab_test.cpp asset_csv_test.cpp drift_test.cpp
+# asset CSV parser, drift fit and interval policies on their own; due dates on both engines.
+triaxcal_add_test(lab_test SOURCES lab_test.cpp asset_csv_test.cpp drift_test.cpp intervals_test.cpp
+                  due_test.cpp
                   LIBRARIES triaxcal_store_fixture)
