@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -33,15 +34,24 @@ struct filled_store {
     fs::path file;
     std::unique_ptr<store::database> db;
     double fill_seconds = 0;
+    bool keep_file = false;
 
     filled_store() {
-        file = fs::temp_directory_path() / ("triaxcal-bench-due-" + std::to_string(getpid()) + ".db");
-        fs::remove(file);
+        // TRIAXCAL_BENCH_DUE_DB=FILE keeps the filled store in FILE and reuses it next time.
+        const char* keep = std::getenv("TRIAXCAL_BENCH_DUE_DB");
+        keep_file = keep && *keep;
+        file = keep_file ? fs::path(keep)
+                         : fs::temp_directory_path() /
+                               ("triaxcal-bench-due-" + std::to_string(getpid()) + ".db");
+        const bool reuse = keep_file && fs::exists(file);
+        if (!keep_file) fs::remove(file);
         db = store::database::open(file.string());
+        if (const char* pragma = std::getenv("TRIAXCAL_BENCH_DUE_PRAGMA"); pragma && *pragma)
+            db->session() << pragma;  // experiments: cache_size, mmap_size
+        if (reuse) return;
         const auto start = std::chrono::steady_clock::now();
         store::transaction t(*db);
         soci::session& s = db->session();
-        const std::string created = "2016-01-01T00:00:00Z";
         constexpr std::size_t batch = 10000;
         {
             std::vector<std::string> id(batch), serial(batch);
@@ -49,8 +59,8 @@ struct filled_store {
                 (s.prepare << "INSERT INTO assets (id, serial, model, kind, manufacturer, owner, "
                               "location, interval_days, interval_policy, retired, created_utc) "
                               "VALUES (:id, :serial, 'M', 'dut', 'Acme', 'lab', 'hall', 365, "
-                              "'{\"policy\":\"fixed\",\"interval_days\":365}', 0, :created)",
-                 soci::use(id), soci::use(serial), soci::use(created));
+                              "'{\"policy\":\"fixed\",\"interval_days\":365}', 0, '2016-01-01T00:00:00Z')",
+                 soci::use(id), soci::use(serial));
             for (long long i = 0; i < assets; i += batch) {
                 for (std::size_t k = 0; k < batch; ++k) {
                     id[k] = "A-" + std::to_string(i + static_cast<long long>(k));
@@ -68,7 +78,7 @@ struct filled_store {
                           "recorded_utc, method, verdict, unit, procedure_file, inputs, plugins, "
                           "bench_id, instruments, operator_name, environment, record_set_path, "
                           "record_set_sha256, results_path, results_sha256, results_json, "
-                          "triaxcal_version) VALUES (:id, :asset, 'as-found', :f, :f, :f, "
+                          "triaxcal_version) VALUES (:id, :asset, 'as-found', :f1, :f2, :f3, "
                           "'method3-matrix', 'pass', 'V per m/s^2', 'p.yaml', '[]', '{}', 'bench', "
                           "'{}', 'bench', '{}', '/runs/x', 'x', '/runs/x/results.json', :sha, '{}', "
                           "'bench')",
@@ -77,7 +87,7 @@ struct filled_store {
         soci::statement dues =
             (s.prepare << "INSERT INTO due_dates (id, asset_id, due_utc, policy, reason, "
                           "calibration_id, set_utc) VALUES (:id, :asset, :due, 'fixed', :reason, "
-                          ":id, :f)",
+                          ":cal, :set)",
              soci::use(cal_id), soci::use(asset), soci::use(due), soci::use(reason),
              soci::use(cal_id), soci::use(finished));
         std::size_t k = 0;
@@ -108,7 +118,7 @@ struct filled_store {
     }
     ~filled_store() {
         db.reset();
-        fs::remove(file);
+        if (!keep_file) fs::remove(file);
     }
 };
 

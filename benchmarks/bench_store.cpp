@@ -1,5 +1,6 @@
-// The lab store: insert throughput of calibration records (SQLite file; PostgreSQL when
-// TRIAXCAL_BENCH_PG names a database URL to fill) and listing assets over 10^5 assets.
+// The lab store: insert throughput of calibration records, each with its due date (SQLite
+// file; PostgreSQL when TRIAXCAL_BENCH_PG names a database URL to fill) and listing assets over
+// 10^5 assets. `due` itself: bench_due.cpp.
 // Figures in docs/performance.md.
 #include <benchmark/benchmark.h>
 
@@ -72,11 +73,22 @@ lab::calibration_record make_calibration(const std::string& asset, long long n) 
     return c;
 }
 
-void record_calibrations(benchmark::State& state, const std::string& locator) {
+/// Each record also computes and stores the asset's due date (lab/due.cpp): A-0 has the fixed
+/// interval of its interval_days (reads its last calibration), S-0 a staircase policy (reads
+/// its whole history, which grows by one a record).
+void record_calibrations(benchmark::State& state, const std::string& locator,
+                         const std::string& asset = "A-0") {
     auto db = store::database::open(locator);
-    if (!lab::find_asset(*db, "A-0")) lab::add_asset(*db, make_asset(0));
+    if (!lab::find_asset(*db, asset)) {
+        lab::asset a = make_asset(0);
+        a.id = asset;
+        if (asset == "S-0")
+            a.interval_policy = R"({"policy":"staircase","initial_days":365,"lengthen_factor":1.25,)"
+                                R"("shorten_factor":0.5,"min_days":90,"max_days":730})";
+        lab::add_asset(*db, a);
+    }
     static long long n = 0;
-    for (auto _ : state) lab::record_calibration(*db, make_calibration("A-0", n++));
+    for (auto _ : state) lab::record_calibration(*db, make_calibration(asset, n++));
     state.SetItemsProcessed(state.iterations());
 }
 
@@ -96,6 +108,23 @@ void BM_record_calibration_postgresql(benchmark::State& state) {
     record_calibrations(state, url);
 }
 BENCHMARK(BM_record_calibration_postgresql)->Unit(benchmark::kMillisecond);
+
+void BM_record_calibration_staircase_sqlite(benchmark::State& state) {
+    const fs::path file = fresh_file("insert-staircase");
+    record_calibrations(state, file.string(), "S-0");
+    fs::remove(file);
+}
+BENCHMARK(BM_record_calibration_staircase_sqlite)->Unit(benchmark::kMillisecond);
+
+void BM_record_calibration_staircase_postgresql(benchmark::State& state) {
+    const char* url = std::getenv("TRIAXCAL_BENCH_PG");
+    if (!url || !*url) {
+        state.SkipWithError("set TRIAXCAL_BENCH_PG=postgresql://… to a database to fill");
+        return;
+    }
+    record_calibrations(state, url, "S-0");
+}
+BENCHMARK(BM_record_calibration_staircase_postgresql)->Unit(benchmark::kMillisecond);
 
 /// 10^5 assets; list the active ones of one owner (1000 rows), then all of them.
 void BM_list_assets_1e5(benchmark::State& state) {

@@ -237,29 +237,56 @@ std::vector<due_item> due_assets(store::database& db, std::chrono::sys_seconds n
         };
         // The assets with a current due date in the window: an index range on
         // (retired, current_due_utc), then a primary-key lookup of the row and its calibration.
-        soci::rowset<soci::row> due =
+        // Fetched in bulk (arrays of rows): SOCI's per-row dynamic type handling would cost more
+        // than the query itself.
+        const std::string now_text = utc_text(now_s);
+        constexpr std::size_t batch = 1024;
+        std::vector<std::string> id(batch), kind(batch), model(batch), serial(batch), due_utc(batch),
+            policy(batch), reason(batch), finished(batch), state(batch), verdict(batch), cert(batch);
+        std::vector<long long> cal(batch);
+        std::vector<soci::indicator> cal_ind(batch), finished_ind(batch), state_ind(batch),
+            verdict_ind(batch), cert_ind(batch);
+        soci::statement st =
             (db.session().prepare
                  << "SELECT a.id, a.kind, a.model, a.serial, d.due_utc, d.policy, d.reason, "
                     "c.id, c.finished_utc, c.state, c.verdict, c.certificate_number "
                     "FROM assets a JOIN due_dates d ON d.id = a.current_due_id "
                     "LEFT JOIN calibrations c ON c.id = d.calibration_id "
                     "WHERE a.retired = 0 AND a.current_due_utc <= :limit",
-             soci::use(limit));
-        for (const auto& r : due) {
-            due_item it;
-            it.asset_id = column_text(r, 0);
-            it.kind = column_text(r, 1);
-            it.model = column_text(r, 2);
-            it.serial = column_text(r, 3);
-            it.due_utc = column_text(r, 4);
-            it.policy = column_text(r, 5);
-            it.reason = column_text(r, 6);
-            last_of(r, 7, it);
-            it.overdue = utc_seconds(it.due_utc) < now_s;
-            out.push_back(std::move(it));
+             soci::use(limit), soci::into(id), soci::into(kind), soci::into(model),
+             soci::into(serial), soci::into(due_utc), soci::into(policy), soci::into(reason),
+             soci::into(cal, cal_ind), soci::into(finished, finished_ind),
+             soci::into(state, state_ind), soci::into(verdict, verdict_ind),
+             soci::into(cert, cert_ind));
+        st.execute();
+        while (st.fetch()) {
+            for (std::size_t k = 0; k < id.size(); ++k) {
+                due_item it;
+                it.asset_id = std::move(id[k]);
+                it.kind = std::move(kind[k]);
+                it.model = std::move(model[k]);
+                it.serial = std::move(serial[k]);
+                it.due_utc = std::move(due_utc[k]);
+                it.policy = std::move(policy[k]);
+                it.reason = std::move(reason[k]);
+                if (cal_ind[k] != soci::i_null) {
+                    it.calibration_id = cal[k];
+                    it.last_finished_utc = std::move(finished[k]);
+                    it.last_state = std::move(state[k]);
+                    it.last_verdict = std::move(verdict[k]);
+                    if (cert_ind[k] != soci::i_null) it.last_certificate = std::move(cert[k]);
+                }
+                it.overdue = it.due_utc < now_text;  // one format: the text orders as the time
+                out.push_back(std::move(it));
+            }
+            id.resize(batch), kind.resize(batch), model.resize(batch), serial.resize(batch);
+            due_utc.resize(batch), policy.resize(batch), reason.resize(batch), cal.resize(batch);
+            finished.resize(batch), state.resize(batch), verdict.resize(batch), cert.resize(batch);
+            cal_ind.resize(batch), finished_ind.resize(batch), state_ind.resize(batch);
+            verdict_ind.resize(batch), cert_ind.resize(batch);
         }
-        // The assets without one (partial index assets_unscheduled): derived from the last
-        // calibration and interval_days, or never calibrated.
+        // The assets without one (current_due_utc IS NULL: the same index): derived from the
+        // last calibration and interval_days, or never calibrated.
         soci::rowset<soci::row> rest =
             (db.session().prepare
                  << "SELECT a.id, a.kind, a.model, a.serial, a.interval_days, a.interval_policy, "
@@ -267,7 +294,7 @@ std::vector<due_item> due_assets(store::database& db, std::chrono::sys_seconds n
                     "FROM assets a LEFT JOIN calibrations c ON c.id = (SELECT c2.id FROM "
                     "calibrations c2 WHERE c2.asset_id = a.id "
                     "ORDER BY c2.finished_utc DESC, c2.id DESC LIMIT 1) "
-                    "WHERE a.current_due_id IS NULL AND a.retired = 0");
+                    "WHERE a.retired = 0 AND a.current_due_utc IS NULL");
         for (const auto& r : rest) {
             due_item it;
             it.asset_id = column_text(r, 0);

@@ -149,6 +149,10 @@ std::unique_ptr<database> database::open(const std::string& given, schema_check 
             int tables = 0;
             db->session() << "SELECT count(*) FROM sqlite_master", soci::into(tables);
             db->session() << "PRAGMA foreign_keys = ON";
+            // Reads through a memory map (up to 1 GiB of the file) instead of a read() per
+            // page: `due` over 10^5 assets visits a few random pages per asset due
+            // (docs/performance.md).
+            db->session() << "PRAGMA mmap_size = 1073741824";
         });
     }
     if (check == schema_check::current) {

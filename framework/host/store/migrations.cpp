@@ -123,11 +123,9 @@ const std::vector<migration_text>& texts() {
              // kept by lab/due.cpp in the transaction that writes the row.
              "ALTER TABLE assets ADD COLUMN current_due_id {ref} REFERENCES due_dates (id)",
              "ALTER TABLE assets ADD COLUMN current_due_utc TEXT",
+             // `due`: the active assets due by a date, and (current_due_utc IS NULL, an
+             // equality on the same index) those without a stored due date.
              "CREATE INDEX assets_current_due ON assets (retired, current_due_utc)",
-             // The few assets without a stored due date (recorded before version 2, never
-             // calibrated): `due` derives theirs.
-             "CREATE INDEX assets_unscheduled ON assets (id) "
-             "WHERE current_due_id IS NULL AND retired = 0",
              "CREATE INDEX due_dates_newest ON due_dates (asset_id, set_utc, id)",
              // In-use policies count the runs recorded after a calibration.
              "CREATE INDEX calibrations_finished ON calibrations (finished_utc)",
