@@ -167,16 +167,17 @@ std::optional<due_entry> store_due(store::database& db, const std::string& asset
     const std::optional<interval_policy> p = policy_of(a, note);
     if (!p) return std::nullopt;
     return store::guarded(db, "storing the due date of " + asset_id, [&]() -> std::optional<due_entry> {
+        // The asset's row first: on PostgreSQL a second bench recording this asset waits here
+        // until the first commits, then reads a history that holds the first one's calibration
+        // (SQLite's BEGIN IMMEDIATE serialises writers anyway).
+        db.session() << "UPDATE assets SET current_due_id = current_due_id WHERE id = :a",
+            soci::use(asset_id);
         const std::vector<calibration_record> history = history_for(db, asset_id, p->kind);
         if (history.empty()) return std::nullopt;
         std::vector<usage_run> usage;
         if (p->kind == policy_kind::in_use) usage = usage_of(db, asset_id, history.back().finished_utc);
         const std::optional<due_decision> d = compute_due(*p, a.interval_days, history, usage);
         if (!d) return std::nullopt;
-        // The asset's row first: on PostgreSQL a second writer of this asset's due date waits
-        // here, then sees this one's row (SQLite's BEGIN IMMEDIATE serialises writers anyway).
-        db.session() << "UPDATE assets SET current_due_id = current_due_id WHERE id = :a",
-            soci::use(asset_id);
         due_entry e;
         e.asset_id = asset_id;
         e.due_utc = utc_text(d->due_s);

@@ -116,6 +116,18 @@ TEST_P(lab_store_cli, two_benches_recording_at_once_lose_and_duplicate_nothing) 
         for (const auto& c : s["calibrations"]) ids.insert(c["id"].get<long long>());
         EXPECT_EQ(ids.size(), 1u + copies);
     }
+    // The due date follows the latest calibration, whichever bench recorded it last.
+    r = triaxcal_cli({"due", "--within", "5000d", "--db", locator, "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    bool seen = false;
+    const auto listed = nlohmann::json::parse(r.out);
+    for (const auto& a : listed["assets"])
+        if (a["asset"] == "MEMS-SIM-0001") {
+            seen = true;
+            EXPECT_EQ(a["due_utc"], "2028-01-08T08:00:00Z");
+            EXPECT_EQ(a["last"]["finished_utc"], "2027-01-08T08:00:00Z");
+        }
+    EXPECT_TRUE(seen) << r.out;
 }
 
 TEST_P(lab_store_cli, a_malformed_csv_or_an_unknown_asset_writes_nothing) {
