@@ -212,7 +212,7 @@ void require_current(database& db) {
                           "` first");
 }
 
-std::vector<migration> migrate(database& db) {
+std::vector<migration> migrate(database& db, int up_to) {
     std::vector<migration> applied;
     transaction t(db);
     guarded(db, "migrating the schema", [&] {
@@ -224,7 +224,7 @@ std::vector<migration> migrate(database& db) {
         const int v = applied_version(db);
         if (v > latest_schema_version()) return;
         for (const auto& m : texts()) {
-            if (m.m.version <= v) continue;
+            if (m.m.version <= v || (up_to > 0 && m.m.version > up_to)) continue;
             for (const auto& sql : m.statements) db.session() << dialect(sql, db.kind());
             const std::string now = now_utc();
             int version = m.m.version;
@@ -235,7 +235,8 @@ std::vector<migration> migrate(database& db) {
             applied.push_back(m.m);
         }
     });
-    require_current(db);  // refuses a newer schema (nothing was applied) before committing
+    // Refuses a newer schema (nothing was applied) before committing.
+    if (up_to == 0 || schema_version(db) > latest_schema_version()) require_current(db);
     t.commit();
     return applied;
 }

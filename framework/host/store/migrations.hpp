@@ -30,8 +30,9 @@ schema_status status(database& db);
 
 /// Applies every pending migration in one transaction (a concurrent migrate by another
 /// process waits: a PostgreSQL advisory lock, SQLite's write lock). Returns those applied.
-/// Throws store_error when the schema is newer than this program's.
-std::vector<migration> migrate(database& db);
+/// Throws store_error when the schema is newer than this program's. `up_to` (tests of an
+/// upgrade) stops after that version; 0: every version.
+std::vector<migration> migrate(database& db, int up_to = 0);
 
 /// Throws store_error unless the store's schema is exactly this program's (an older one: "run
 /// triaxcal db migrate"; a newer one: names both versions).

@@ -15,6 +15,7 @@
 #include "lab/history.hpp"
 #include "lab/intervals.hpp"
 #include "store/database.hpp"
+#include "store/migrations.hpp"
 #include "store_fixture.hpp"
 
 namespace triaxcal::test {
@@ -261,6 +262,58 @@ TEST_P(due_store, a_stored_policy_that_no_longer_parses_does_not_stop_a_recordin
                              "interval_policy: fixed: unknown field \"days\")"),
               std::string::npos)
         << d->reason;
+}
+
+TEST_P(due_store, a_version_1_store_migrated_to_2_derives_due_dates_until_the_next_calibration) {
+    {
+        auto db = database::open(locator, store::schema_check::none);
+        store::migrate(*db, 1);
+        EXPECT_EQ(store::schema_version(*db), 1);
+        lab::add_asset(*db, asset_of("V-1", "", 100));
+        // A calibration as version 1 recorded it: no due row.
+        db->session() << "INSERT INTO calibrations (asset_id, state, started_utc, finished_utc, "
+                         "recorded_utc, method, verdict, unit, procedure_file, inputs, plugins, "
+                         "bench_id, instruments, operator_name, environment, record_set_path, "
+                         "record_set_sha256, results_path, results_sha256, results_json, "
+                         "triaxcal_version) VALUES ('V-1', 'as-found', '2025-01-01T00:00:00Z', "
+                         "'2025-01-01T00:00:00Z', '2025-01-01T00:00:00Z', 'm', 'pass', 'u', 'p', "
+                         "'[]', '{}', 'b', '{}', 'o', '{}', '/r', 'x', '/r/results.json', 'v1', "
+                         "'{}', 'old')";
+        EXPECT_THROW(database::open(locator), store::store_error);  // older: migrate first
+        EXPECT_EQ(store::migrate(*db).size(), 1u);
+    }
+    auto db = database::open(locator);
+    const auto d = lab::current_due(*db, "V-1");
+    ASSERT_TRUE(d);
+    EXPECT_FALSE(d->stored);
+    EXPECT_EQ(d->due_utc, "2025-04-11T00:00:00Z");
+    const auto items = lab::due_assets(*db, at("2025-05-01T00:00:00Z"), days(0));
+    ASSERT_EQ(items.size(), 1u);
+    EXPECT_TRUE(items[0].overdue);
+    EXPECT_EQ(items[0].reason, "fixed: no due date stored; 100 d (the asset's interval_days) after "
+                               "the calibration of 2025-01-01T00:00:00Z");
+    lab::record_calibration(*db, calibration("V-1", "2025-05-02T00:00:00Z"));
+    EXPECT_TRUE(lab::current_due(*db, "V-1")->stored);
+    EXPECT_EQ(lab::current_due(*db, "V-1")->due_utc, "2025-08-10T00:00:00Z");
+}
+
+TEST_P(due_store, a_control_chart_is_drawn_from_the_stored_points) {
+    auto db = database::open(locator);
+    lab::add_asset(*db, asset_of("C-1", R"({"policy":"control-chart","tolerance_percent":1,"min_days":90,"max_days":730})"));
+    const char* when[] = {"2020-01-01T00:00:00Z", "2020-12-31T06:00:00Z", "2021-12-31T12:00:00Z"};
+    for (int i = 0; i < 3; ++i) {
+        auto c = calibration("C-1", when[i]);
+        c.points[0].sensitivity = 0.1 + 0.0003 * i;
+        c.points[0].expanded_relative = 2e-5;
+        lab::record_calibration(*db, c);
+        const auto d = lab::current_due(*db, "C-1");
+        ASSERT_TRUE(d);
+        EXPECT_EQ(d->policy, "control-chart");
+        if (i < 2) EXPECT_NE(d->reason.find("fewer than the 3 the chart needs"), std::string::npos) << d->reason;
+    }
+    // As the pure function gives it (intervals_test): 483 d after the last calibration.
+    const auto d = lab::current_due(*db, "C-1");
+    EXPECT_EQ(d->due_utc, lab::utc_text(lab::utc_seconds(when[2]) + 483 * 86400.0)) << d->reason;
 }
 
 TEST(instrument_asset_ids, takes_each_identity_and_its_part_after_the_plugin) {
