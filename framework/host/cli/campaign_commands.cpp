@@ -125,7 +125,8 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
             registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
             // Everything is checked before the store is written or anything moves.
             const lab::campaign_definition def = lab::read_campaign_file(a.positional[1], plugins);
-            auto db = store::database::open(a.option("db"));
+            auto db = store::database::open(a.option("db"), store::schema_check::current,
+                                              store::creation::refused);
             const auto items = lab::resolve_campaign_items(*db, def);
             lab::check_campaign_inputs(plugins, def, items);
             return refusing(err, [&] {
@@ -163,7 +164,8 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
         if (action == "resume") {
             require_count(a, 2, "campaign resume takes a campaign ID");
             refuse_run_options(a, "resume");
-            auto db = store::database::open(a.option("db"));
+            auto db = store::database::open(a.option("db"), store::schema_check::current,
+                                              store::creation::refused);
             lab::campaign_row row = lab::require_campaign(*db, a.positional[1]);
             return refusing(err, [&] {
                 if (row.status == "finished") {
@@ -193,7 +195,8 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
         if (action == "list") {
             require_count(a, 1, "campaign list takes no argument");
             refuse_run_options(a, "list");
-            auto db = store::database::open(a.option("db"));
+            auto db = store::database::open(a.option("db"), store::schema_check::current,
+                                              store::creation::refused);
             const auto all = lab::list_campaigns(*db);
             if (json) {
                 nlohmann::json j = nlohmann::json::array();
@@ -212,7 +215,8 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
         if (action == "show") {
             require_count(a, 2, "campaign show takes a campaign ID");
             refuse_run_options(a, "show");
-            auto db = store::database::open(a.option("db"));
+            auto db = store::database::open(a.option("db"), store::schema_check::current,
+                                              store::creation::refused);
             const lab::campaign_row row = lab::require_campaign(*db, a.positional[1]);
             if (json) {
                 out << row_json(row).dump(2) << '\n';

@@ -20,6 +20,7 @@ const command_spec& history();
 const command_spec& db();
 /// `campaign` (cli/campaign_command_specs.cpp).
 const command_spec& campaign();
+const command_spec& due();  // cli/schedule_commands.cpp
 /// --db PATH|URL, as every lab-store command takes it.
 option_spec db_option();
 /// The options `run` takes to record its calibration in the lab store (--db, --state).

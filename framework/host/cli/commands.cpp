@@ -14,6 +14,7 @@
 #include "cli/command_specs.hpp"
 #include "cli/lab_commands.hpp"
 #include "cli/lua_commands.hpp"
+#include "cli/schedule_commands.hpp"
 #include "cli/summary.hpp"
 #include "triaxcal/yaml_check.hpp"
 #include "procedure/loader.hpp"
@@ -71,6 +72,8 @@ commands:
   campaign run FILE [--out DIR] [--seed N] [--yes] | campaign resume ID [--yes] | campaign list
         | campaign show ID [--format json]
       qualification campaigns: each DUT in turn, recorded in the store, and a summary
+  due [--within 30d|12w] [--format table|json]
+      the assets due or overdue for recalibration, their last result and what set the date
 
 exit codes: 0 pass (or conditional pass, inconclusive, or no limits), 1 fail or conditional fail, 2 invalid input or command line, 3 aborted, 4 error,
   5 error and the bench may NOT be in its safe state
@@ -330,6 +333,7 @@ int main(const std::vector<std::string>& args, std::istream& in, std::ostream& o
     if (cmd == "history") return history(rest, out, err);
     if (cmd == "db") return db(rest, out, err);
     if (cmd == "campaign") return campaign(rest, in, out, err);  // cli/campaign_commands.cpp
+    if (cmd == "due") return due(rest, out, err);  // cli/schedule_commands.cpp
     if (cmd == "version" || cmd == "--version") {
         return with_arguments(specs::version(), rest, out, err, [&](const arguments&) {
             out << "triaxcal " << TRIAXCAL_VERSION << '\n';

@@ -117,8 +117,21 @@ const std::vector<migration_text>& texts() {
                   PRIMARY KEY (campaign_id, position),
                   UNIQUE (campaign_id, asset_id)))",
          }},
-        // Version 2 is the interval policies' (another branch). Version 3: what `campaign run`
-        // and `campaign resume` need to continue a campaign from the store alone.
+        {{2, "the current due date of each asset, for `due` without a scan of the due dates"},
+         {
+             // The newest due_dates row of the asset (by set_utc, then id) and its due_utc,
+             // kept by lab/due.cpp in the transaction that writes the row.
+             "ALTER TABLE assets ADD COLUMN current_due_id {ref} REFERENCES due_dates (id)",
+             "ALTER TABLE assets ADD COLUMN current_due_utc TEXT",
+             // `due`: the active assets due by a date, and (current_due_utc IS NULL, an
+             // equality on the same index) those without a stored due date.
+             "CREATE INDEX assets_current_due ON assets (retired, current_due_utc)",
+             "CREATE INDEX due_dates_newest ON due_dates (asset_id, set_utc, id)",
+             // In-use policies count the runs recorded after a calibration.
+             "CREATE INDEX calibrations_finished ON calibrations (finished_utc)",
+         }},
+        // Version 3: what `campaign run` and `campaign resume` need to continue a campaign from
+        // the store alone.
         {{3, "campaign runs: name, output directory and seed; per item its DUT file, times, "
              "reasons and the run directories kept from interrupted attempts"},
          {
@@ -213,7 +226,7 @@ void require_current(database& db) {
                           "` first");
 }
 
-std::vector<migration> migrate(database& db) {
+std::vector<migration> migrate(database& db, int up_to) {
     std::vector<migration> applied;
     transaction t(db);
     guarded(db, "migrating the schema", [&] {
@@ -225,7 +238,7 @@ std::vector<migration> migrate(database& db) {
         const int v = applied_version(db);
         if (v > latest_schema_version()) return;
         for (const auto& m : texts()) {
-            if (m.m.version <= v) continue;
+            if (m.m.version <= v || (up_to > 0 && m.m.version > up_to)) continue;
             for (const auto& sql : m.statements) db.session() << dialect(sql, db.kind());
             const std::string now = now_utc();
             int version = m.m.version;
@@ -236,7 +249,8 @@ std::vector<migration> migrate(database& db) {
             applied.push_back(m.m);
         }
     });
-    require_current(db);  // refuses a newer schema (nothing was applied) before committing
+    // Refuses a newer schema (nothing was applied) before committing.
+    if (up_to == 0 || schema_version(db) > latest_schema_version()) require_current(db);
     t.commit();
     return applied;
 }

@@ -119,7 +119,9 @@ procedure::limits_spec main_limit(double tol_percent, bool guarded = false, doub
 const conformity_check& only_check(const calibration_result& r) {
     EXPECT_EQ(r.conformity.size(), 3u);
     for (const auto& c : r.conformity)
-        if (c.quantity != "S_xx") EXPECT_EQ(c.outcome, verdict::pass) << c.quantity;
+        if (c.quantity != "S_xx") {
+            EXPECT_EQ(c.outcome, verdict::pass) << c.quantity;
+        }
     return r.conformity.at(0);
 }
 
