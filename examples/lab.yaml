@@ -26,8 +26,10 @@ customers:
     address: {city: Braunschweig, country_code: DE}
 default_customer: acme
 certificate_prefix: EVCL
-# Optional: the reference standards of the lab's benches, for the pdf certificate's traceability
-# statement (`benches`: the bench ids a standard serves; without it, every bench).
+# Optional: the reference standards of the lab's benches, for the certificates' traceability
+# statement of a run whose bench file names no reference instrument (a bench file that does is
+# the statement's source: docs/bench-format.md); `benches`: the bench ids a standard serves;
+# without it, every bench.
 reference_standards:
   - name: Laser Doppler vibrometer (reference velocity)
     identification: LDV-0001
@@ -38,10 +40,10 @@ reference_standards:
     benches: [sim-lf-bench, benchsim-lf-bench, benchsim-lf-bench-generator, benchsim-lf-bench-analog]
   - name: Digitizer, 24 bit (voltage and sampling time base)
     identification: DAQ-0007
-    certificate: EVCL-E-2026-0113
+    certificate: EVCL-E-2026-1120
     calibrated_by: Example Vibration Calibration Laboratory, electrical section (DAkkS D-K-00000-01-00)
-    calibration_date: "2026-01-20"
-    due_date: "2027-01-19"
+    calibration_date: "2026-11-20"
+    due_date: "2028-11-19"
     benches: [sim-lf-bench, benchsim-lf-bench, benchsim-lf-bench-generator, benchsim-lf-bench-analog]
   - name: Inclinometer (clamp angles)
     identification: INC-0003

@@ -27,6 +27,12 @@ roles:
       register_map: benchsim-sc100      # plugins/instruments/modbus-exciter/maps/
   reference:
     plugin: analog-vibrometer
+    asset: LDV-0001             # its lab-store asset, checked before a run (docs/lab-store.md)
+    certificate:                # its own calibration certificate, cited by the certificates
+      number: PTB-1.71-2026-0815
+      issued_by: Physikalisch-Technische Bundesanstalt (PTB)
+      date: "2026-03-02"
+      traceable_to: the SI
     settings:
       quantity: velocity
       scale_per_v: 1.0                  # m/s per V, as reference_scale_per_v below
@@ -34,6 +40,12 @@ roles:
       serial: "LDV-0001"
   daq:
     plugin: scpi-digitizer
+    asset: DAQ-0007
+    certificate:
+      number: EVCL-E-2026-1120
+      issued_by: Example Vibration Calibration Laboratory, electrical section (DAkkS D-K-00000-01-00)
+      date: "2026-11-20"
+      traceable_to: the SI (DC voltage and time base)
     settings:
       uri: "scpi+tcp://127.0.0.1:5025?timeout_ms=2000"
       model: benchsim-dig4

@@ -19,10 +19,22 @@ roles:
       transverse_percent: 0.1   # lateral and vertical table motion relative to the main motion
   reference:
     plugin: sim-vibrometer
+    asset: LDV-0001             # its lab-store asset, checked before a run (docs/lab-store.md)
+    certificate:                # its own calibration certificate, cited by the certificates
+      number: PTB-1.71-2026-0815
+      issued_by: Physikalisch-Technische Bundesanstalt (PTB)
+      date: "2026-03-02"
+      traceable_to: the SI
     settings:
       noise_rms_mps: 2.0e-6
   daq:
     plugin: sim-daq
+    asset: DAQ-0007
+    certificate:
+      number: EVCL-E-2026-1120
+      issued_by: Example Vibration Calibration Laboratory, electrical section (DAkkS D-K-00000-01-00)
+      date: "2026-11-20"
+      traceable_to: the SI (DC voltage and time base)
     settings:
       sample_rate_hz: 1000
       bits: 24

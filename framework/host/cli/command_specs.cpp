@@ -106,7 +106,7 @@ const command_spec& validate() {
         "FILE",
         1,
         1,
-        with_lua({bench_option, dut_option})};
+        with_lua({bench_option, dut_option, db_option()})};
     return s;
 }
 

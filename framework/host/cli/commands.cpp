@@ -14,6 +14,7 @@
 #include "cli/lab_commands.hpp"
 #include "cli/lua_commands.hpp"
 #include "cli/summary.hpp"
+#include "cli/traceability_guard.hpp"
 #include "triaxcal/yaml_check.hpp"
 #include "procedure/loader.hpp"
 #include "recordset/recordset_io.hpp"
@@ -146,6 +147,7 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
         }
         if (resume.empty() && a.positional.size() != 1)
             throw usage_error("run needs a PROCEDURE file or --resume DIR");
+        const std::string reason = override_reason(a);  // an empty one is refused first
         const sequencer::resume_source previous =
             resume.empty() ? sequencer::resume_source{} : sequencer::resume_inputs(resume);
         const std::string procedure_file =
@@ -164,7 +166,12 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
                                                         a.option("dut"))
                            : sequencer::load_resumed_inputs(plugins, previous, a.option("bench"),
                                                             a.option("dut"), differences);
+        // The traceability guard, before anything moves (docs/lab-store.md).
+        const traceability_outcome trace =
+            guard_references(inputs.bench, a.option("db"), reason, guard_mode::run);
         sequencer::run_settings s;
+        s.traceability = trace.record;
+        s.override_note = trace.override_note;
         s.resume = !resume.empty();
         s.out_dir = s.resume ? fs::path(resume)
                     : a.option("out").empty() ? sequencer::default_out_dir(inputs.dut.id)
@@ -182,6 +189,7 @@ int run(const std::vector<std::string>& args, std::istream& in, std::ostream& ou
             << '\n';
         for (const auto& n : inputs.notes) out << "  note: " << n << '\n';
         for (const auto& d : differences) out << "  note: " << d << '\n';
+        for (const auto& n : trace.notes) out << "  note: " << n << '\n';
         const auto outcome = sequencer::execute_run(plugins, inputs, s, in, out, err);
         if (outcome.result) print_summary(*outcome.result, out);
         sequencer::print_run_end(outcome, s.out_dir, out, err);
@@ -199,7 +207,9 @@ int validate(const std::vector<std::string>& args, std::ostream& out, std::ostre
         const std::string fmt = format_of(file);
         if (fmt.rfind("triaxcal-bench/", 0) == 0) {
             const auto b = procedure::load_bench(file, plugins);
+            const auto trace = guard_references(b, a.option("db"), "", guard_mode::validate);
             out << file << ": valid bench " << b.id << " (" << b.roles.size() << " roles)\n";
+            for (const auto& n : trace.notes) out << "  note: " << n << '\n';
             return static_cast<int>(sequencer::exit_pass);
         }
         if (fmt.rfind("triaxcal-budget/", 0) == 0) {
@@ -224,12 +234,14 @@ int validate(const std::vector<std::string>& args, std::ostream& out, std::ostre
             return static_cast<int>(sequencer::exit_pass);
         }
         const auto in = sequencer::load_run_inputs(plugins, file, a.option("bench"), a.option("dut"));
+        const auto trace = guard_references(in.bench, a.option("db"), "", guard_mode::validate);
         out << file << ": valid procedure \"" << in.proc.name << "\" (method " << in.proc.method
             << ", bench " << in.bench.id << ", DUT " << in.dut.id << ")\n  "
             << in.proc.mountings.size() << " mountings, " << in.steps.points.size()
             << " excitation points, " << in.steps.steps.size() << " steps, "
             << in.steps.total_bench_time_s() << " s of bench time\n";
         for (const auto& n : in.notes) out << "  note: " << n << '\n';
+        for (const auto& n : trace.notes) out << "  note: " << n << '\n';
         return static_cast<int>(sequencer::exit_pass);
     });
 }

@@ -107,7 +107,13 @@ const command_spec& db() {
 }
 
 const std::vector<option_spec>& run_recording() {
-    static const std::vector<option_spec> options = {db_option(), state_option()};
+    static const std::vector<option_spec> options = {
+        db_option(), state_option(),
+        text_option("override", "REASON",
+                    "run although a reference instrument of the bench fails the traceability "
+                    "guard (unknown, retired, no valid calibration, past its due date); the "
+                    "reason, who gave it and the assets are recorded with the run, its "
+                    "calibration and its certificates")};
     return options;
 }
 

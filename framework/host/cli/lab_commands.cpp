@@ -9,6 +9,7 @@
 
 #include "cli/command_specs.hpp"
 #include "cli/commands.hpp"
+#include "cli/traceability_guard.hpp"
 #include "lab/asset_csv.hpp"
 #include "lab/assets.hpp"
 #include "lab/calibrations.hpp"
@@ -311,14 +312,8 @@ int record_finished_run(const arguments& a, const fs::path& run_dir, int code, s
                         std::ostream& err) {
     std::error_code ec;
     if (!fs::is_regular_file(run_dir / "results.json", ec)) return code;  // nothing finished
-    const bool asked = !a.option("db").empty() || std::getenv("TRIAXCAL_DB");
-    std::string locator;
-    try {
-        locator = store::resolve_locator(a.option("db"));
-    } catch (const store::store_error&) {
-        return code;  // no store given and nowhere to look for one
-    }
-    if (!asked && !fs::exists(locator, ec)) return code;  // no store in use
+    const std::string locator = store_in_use(a.option("db"));  // the guard's rule too
+    if (locator.empty()) return code;  // no store in use
     const int recorded = guarded_command(err, [&] {
         lab::calibration_record c = lab::describe_run(run_dir, a.option("state", "as-found"), "");
         auto d = store::database::open(locator);

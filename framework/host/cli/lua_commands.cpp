@@ -6,6 +6,7 @@
 
 #include "cli/command_specs.hpp"
 #include "cli/summary.hpp"
+#include "cli/traceability_guard.hpp"
 #include "lua/procedure_runner.hpp"
 #include "sequencer/resume_inputs.hpp"
 #include "triaxcal/error.hpp"
@@ -59,12 +60,14 @@ void refuse_lua_options(const arguments& a) {
 int validate_lua(const arguments& a, std::ostream& out, std::ostream&) {
     registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
     const lua::procedure_plan p = lua::plan_procedure(plugins, request_of(a));
+    const auto trace = guard_references(p.bench, a.option("db"), "", guard_mode::validate);
     const std::string file = a.positional.at(0);
     out << file << ": valid procedure \"" << p.meta.name << "\" (method " << p.meta.method
         << ", bench " << p.bench.id << ", " << dut_list(p) << ")\n  " << p.mounting_count()
         << " mountings, " << p.point_count() << " excitation points, " << p.step_count()
         << " steps, " << p.bench_time_s() << " s of bench time\n";
     print_notes(p, out);
+    for (const auto& n : trace.notes) out << "  note: " << n << '\n';
     int index = 0;
     const int total = p.step_count();
     for (const auto& d : p.duts)
@@ -82,9 +85,15 @@ int validate_lua(const arguments& a, std::ostream& out, std::ostream&) {
 int run_lua(const arguments& a, std::istream& in, std::ostream& out, std::ostream& err) {
     registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
     const lua::procedure_request r = request_of(a);
+    const std::string reason = override_reason(a);  // an empty one is refused first
     // Plan mode first: nothing moves, nothing is created, unless every step is within limits.
     const lua::procedure_plan p = lua::plan_procedure(plugins, r);
+    // The traceability guard, before anything moves (docs/lab-store.md).
+    const traceability_outcome trace =
+        guard_references(p.bench, a.option("db"), reason, guard_mode::run);
     sequencer::run_settings s;
+    s.traceability = trace.record;
+    s.override_note = trace.override_note;
     const std::string first_dut = p.duts.empty() ? "batch" : p.duts.front().dut.id;
     s.out_dir = a.option("out").empty()
                     ? sequencer::default_out_dir(p.duts.size() == 1 ? first_dut : "batch")
@@ -100,6 +109,7 @@ int run_lua(const arguments& a, std::istream& in, std::ostream& out, std::ostrea
         << p.step_count() << " steps, " << p.bench_time_s() << " s of bench time (planned), output "
         << s.out_dir.string() << '\n';
     print_notes(p, out);
+    for (const auto& n : trace.notes) out << "  note: " << n << '\n';
     const lua::procedure_outcome outcome = lua::run_procedure(plugins, r, p, s, in, out, err);
     for (const auto& d : outcome.duts) {
         if (!d.result) continue;

@@ -11,6 +11,8 @@
 #include <random>
 
 #include "lab/assets.hpp"
+#include "lab/traceability.hpp"
+#include "recordset/confined_file.hpp"
 #include "recordset/recordset_io.hpp"
 #include "recordset/sha256.hpp"
 #include "triaxcal/results_json.hpp"
@@ -141,6 +143,21 @@ calibration_record describe_run(const fs::path& dir, const std::string& state,
     c.results_sha256 = recordset::sha256_hex(c.results_json);
     c.triaxcal_version = doc.run.triaxcal_version.empty() ? meta.triaxcal_version
                                                           : doc.run.triaxcal_version;
+    // An overridden traceability guard: who, when and why, from the run's own record of it.
+    if (const auto* t = meta.input("traceability")) {
+        const std::string text =
+            recordset::read_confined(where.record_set, t->file, t->bytes,
+                                     (where.record_set / "recordset.yaml").string());
+        if (recordset::sha256_hex(text) != t->sha256)
+            throw error((where.record_set / t->file).string() +
+                        ": changed since the run wrote it (SHA-256 differs from the index)");
+        if (const auto o = read_override(text, (where.record_set / t->file).string())) {
+            std::string assets;
+            for (const auto& a : o->assets) assets += (assets.empty() ? "" : ", ") + a;
+            c.override_reason = o->reason + " (traceability guard overridden by " +
+                                o->operator_name + " at " + o->utc + " for " + assets + ")";
+        }
+    }
     for (const auto& p : doc.result.points)
         for (int i = 0; i < 3; ++i) {
             const auto& s = p.sensitivity[i][i];

@@ -75,6 +75,8 @@ void procedure_api::begin_dut(std::size_t index, const source_location& at) {
         spec.out_dir = d->out_dir;
         spec.seed = settings_.seed;
         spec.dut_file = dut_files_[index];  // copied into the record set with the script
+        spec.traceability = settings_.traceability;
+        if (!settings_.override_note.empty()) d->notes.push_back(settings_.override_note);
         d->live = std::make_unique<sequencer::live_session>(plugins_, *live_, std::move(spec));
         d->session = d->live.get();
         d->live->set_partial_analysis(

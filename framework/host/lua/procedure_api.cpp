@@ -242,6 +242,8 @@ std::vector<value> procedure_api::declare(const arguments& a) {
             diags.insert(diags.end(), e.diagnostics().begin(), e.diagnostics().end());
         }
     }
+    // A report that needs a lab file gets one before anything moves, as a YAML procedure's.
+    if (diags.empty()) sequencer::check_report_labs(plugins_, meta_.reports, bench_, diags, &at);
     if (!diags.empty()) throw validation_error(diags);
     // Before anything moves: a second batch into the same directory (or a directory holding other
     // files) is refused here, as a single run's own directory is by its session.

@@ -75,16 +75,118 @@ const registry::manifest* instrument_for(checker& c, const field& f,
     return m;
 }
 
+/// yyyy-mm-dd naming a day of the Gregorian calendar.
+bool is_iso_date(const std::string& s) {
+    if (s.size() != 10 || s[4] != '-' || s[7] != '-') return false;
+    for (std::size_t i : {0, 1, 2, 3, 5, 6, 8, 9})
+        if (s[i] < '0' || s[i] > '9') return false;
+    const int y = std::stoi(s.substr(0, 4)), mo = std::stoi(s.substr(5, 2)),
+              d = std::stoi(s.substr(8, 2));
+    if (mo < 1 || mo > 12 || d < 1) return false;
+    static const int days[] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    const bool leap = (y % 4 == 0 && y % 100 != 0) || y % 400 == 0;
+    return d <= days[mo - 1] + (mo == 2 && leap ? 1 : 0);
+}
+
+/// A non-empty string with no whitespace or control character (an asset id as the store keeps
+/// it, lab/assets.cpp).
+std::optional<std::string> asset_id(checker& c, const field& f) {
+    const std::size_t before = c.count();
+    auto id = c.string(f);
+    if (!id || c.count() != before) return std::nullopt;
+    if (id->empty()) {
+        c.report(f, "must not be empty");
+        return std::nullopt;
+    }
+    for (const unsigned char ch : *id)
+        if (ch <= ' ' || ch == 0x7f) {
+            c.report(f, "an asset id has no spaces or control characters, got \"" + *id + "\"");
+            return std::nullopt;
+        }
+    return id;
+}
+
+std::optional<reference_certificate> read_certificate(checker& c, const field& f) {
+    map_view m(c, f, {"number", "issued_by", "date", "traceable_to"});
+    if (!m.is_map()) return std::nullopt;
+    reference_certificate cert;
+    cert.where = c.where_key(f);
+    bool ok = true;
+    const auto text = [&](const char* key, bool required, std::string& out) {
+        const auto g = required ? m.require(key) : m.get(key);
+        if (!g) {
+            ok = ok && !required;
+            return;
+        }
+        const std::size_t before = c.count();
+        out = c.string(*g).value_or("");
+        if (c.count() != before) {
+            ok = false;
+        } else if (out.empty()) {
+            c.report(*g, "must not be empty");
+            ok = false;
+        }
+    };
+    text("number", true, cert.number);
+    text("issued_by", true, cert.issued_by);
+    text("traceable_to", false, cert.traceable_to);
+    if (const auto g = m.require("date")) {
+        const std::size_t before = c.count();
+        cert.date = c.string(*g).value_or("");
+        if (c.count() == before && !is_iso_date(cert.date)) {
+            c.report(*g, "expected a date yyyy-mm-dd, got " + yaml_check::describe(g->value));
+            ok = false;
+        } else if (c.count() != before) {
+            ok = false;
+        }
+    } else {
+        ok = false;
+    }
+    if (!ok) return std::nullopt;
+    return cert;
+}
+
 void read_role(checker& c, const field& f, const std::string& role,
                const registry::plugin_registry& plugins, bench_description& b) {
     const bool is_exciter = role == "exciter";
+    std::vector<std::string> keys =
+        is_exciter ? std::vector<std::string>{"plugin", "limits", "ramp_s", "settings"}
+                   : std::vector<std::string>{"plugin", "settings"};
+    const bool reference = is_reference_role(role);
+    if (reference) {
+        keys.push_back("asset");
+        keys.push_back("certificate");
+    } else if (f.value.IsMap()) {
+        // Said plainly rather than as an unknown key: only a reference instrument has these.
+        for (const char* key : {"asset", "certificate"})
+            if (const YAML::Node k = f.value[key]; k.IsDefined())
+                c.report(c.where(k), yaml_check::child_path(f.path, key),
+                         std::string("only the reference instruments (roles reference, daq, "
+                                     "environment) name a lab-store asset or a certificate; ") +
+                             (role == "dut" ? "the DUT is the item calibrated"
+                                            : "the " + role + " is not one"));
+    }
+    // The keys refused above are not reported a second time as unknown.
     map_view m(c, f,
-               is_exciter ? std::vector<std::string>{"plugin", "limits", "ramp_s", "settings"}
-                          : std::vector<std::string>{"plugin", "settings"});
+               reference ? keys
+                         : [&] {
+                               std::vector<std::string> k = keys;
+                               if (f.value.IsMap())
+                                   for (const char* key : {"asset", "certificate"})
+                                       if (f.value[key].IsDefined()) k.push_back(key);
+                               return k;
+                           }());
     if (!m.is_map()) return;
     role_binding binding;
     binding.role = role;
     binding.where = c.where_key(f);
+    if (reference) {
+        if (const auto a = m.get("asset")) {
+            binding.asset = asset_id(c, *a).value_or("");
+            binding.asset_where = c.where(*a);
+        }
+        if (const auto cert = m.get("certificate")) binding.certificate = read_certificate(c, *cert);
+    }
 
     const auto settings = m.get("settings");
     if (is_exciter && settings && settings->value.IsMap()) {
@@ -193,6 +295,10 @@ void read_bench(checker& c, const YAML::Node& root, const registry::plugin_regis
 }
 
 }  // namespace
+
+bool is_reference_role(const std::string& role) {
+    return role == "reference" || role == "daq" || role == "environment";
+}
 
 namespace {
 

@@ -15,12 +15,30 @@
 
 namespace triaxcal::procedure {
 
+/// The calibration certificate of a bench's reference instrument, as the bench file states it
+/// (`roles.<role>.certificate`, docs/bench-format.md): what the traceability statement cites.
+struct reference_certificate {
+    std::string number;
+    std::string issued_by;
+    std::string date;          ///< yyyy-mm-dd, a valid date
+    std::string traceable_to;  ///< "" when not given
+    source_location where;
+};
+
+/// The roles whose instrument is a reference of the measurement and may name a lab-store asset
+/// and state a certificate: reference, daq, environment.
+bool is_reference_role(const std::string& role);
+
 /// One role of bench.yaml bound to an instrument plugin.
 struct role_binding {
     std::string role;
     std::string plugin;
     parameter_map settings;     ///< checked against the plugin's manifest, defaults filled
     source_location where;
+    /// `asset`: the lab-store asset id of the instrument (reference roles only); "" none.
+    std::string asset;
+    source_location asset_where;
+    std::optional<reference_certificate> certificate;  ///< `certificate`, reference roles only
 };
 
 struct bench_description {

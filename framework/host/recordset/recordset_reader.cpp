@@ -138,9 +138,9 @@ void read_record(checker& c, const field& f, bool sized, names_seen& seen, std::
 
 /// `inputs`: role → {file, bytes, sha256}, the copies of the run's input files.
 void read_inputs(checker& c, const field& f, names_seen& seen) {
-    map_view m(c, f, {"procedure", "bench", "dut", "budget", "lab"});
+    map_view m(c, f, {"procedure", "bench", "dut", "budget", "lab", "traceability"});
     if (!m.is_map()) return;
-    for (const char* role : {"procedure", "bench", "dut", "budget", "lab"}) {
+    for (const char* role : {"procedure", "bench", "dut", "budget", "lab", "traceability"}) {
         const auto e = m.get(role);
         if (!e) continue;
         map_view copy(c, *e, {"file", "bytes", "sha256"});

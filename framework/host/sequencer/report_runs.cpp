@@ -46,10 +46,11 @@ std::vector<run_record> read_runs(const std::vector<fs::path>& dirs) {
 
 namespace {
 
-bool takes_lab(const registry::manifest& m) {
+bool takes(const registry::manifest& m, const std::string& setting) {
     return std::any_of(m.parameters.begin(), m.parameters.end(),
-                       [](const registry::parameter_spec& p) { return p.name == "lab"; });
+                       [&](const registry::parameter_spec& p) { return p.name == setting; });
 }
+bool takes_lab(const registry::manifest& m) { return takes(m, "lab"); }
 
 /// The report's settings: the run's own (its recorded procedure's, when it names the format), the
 /// lab file (--lab, else the copy of the bench's `lab:` the run kept), manifest defaults.
@@ -67,6 +68,11 @@ parameter_map settings_for(const registry::manifest& m, const fs::path& dir, con
                                                     " keeps none: its bench names no lab:); "
                                                     "give --lab FILE");
     }
+    // The traceability record the run kept (its reference instruments and their certificates,
+    // as the guard found them when it started): the same statement as the run's own reports.
+    if (takes(m, "traceability"))
+        if (const recordset::input_copy* copy = meta.input("traceability"))
+            given["traceability"] = fs::absolute(dir / copy->file).lexically_normal().string();
     parameter_map out;
     std::vector<diagnostic> diags;
     registry::check_parameters(m, given, "settings", "<command line>", out, diags);

@@ -76,22 +76,26 @@ void add_dft_period_notes(const procedure::procedure& p,
     }
 }
 
-/// A report that takes a lab file (dcc) needs one before anything moves: its own `lab`
-/// setting or the bench's `lab:`.
-void check_report_labs(const registry::plugin_registry& plugins, const run_inputs& in,
-                       std::vector<diagnostic>& diags) {
-    if (!in.bench.lab_file.empty()) return;
-    for (const auto& r : in.proc.reports) {
+}  // namespace
+
+void check_report_labs(const registry::plugin_registry& plugins,
+                       const std::vector<procedure::report_spec>& reports,
+                       const procedure::bench_description& bench, std::vector<diagnostic>& diags,
+                       const source_location* at) {
+    if (!bench.lab_file.empty()) return;
+    for (const auto& r : reports) {
         const auto& v = r.settings.values();
         const auto lab = v.find("lab");
         if (lab == v.end() || !std::holds_alternative<std::string>(lab->second) ||
             !std::get<std::string>(lab->second).empty() || !plugins.find(r.format, "report"))
             continue;
-        diags.push_back({r.where, "reports",
+        diags.push_back({at ? *at : r.where, "reports",
                          "the " + r.format + " report needs a lab file: give it a `lab` setting, "
-                         "or `lab:` in the bench file (" + in.bench.file + ")"});
+                         "or `lab:` in the bench file (" + bench.file + ")"});
     }
 }
+
+namespace {
 
 run_inputs load_inputs(const registry::plugin_registry& plugins, const std::string& procedure_file,
                        const std::string& bench_override, const std::string& dut_override,
@@ -147,7 +151,7 @@ run_inputs load_inputs(const registry::plugin_registry& plugins, const std::stri
         add_dft_period_notes(in.proc, points, in.notes);
         in.steps = make_plan(in.proc, std::move(points), in.bench.ramp_s);
     }
-    if (have_proc && have_bench) check_report_labs(plugins, in, diags);
+    if (have_proc && have_bench) check_report_labs(plugins, in.proc.reports, in.bench, diags);
     if (!diags.empty()) throw validation_error(diags);
     return in;
 }
@@ -250,6 +254,7 @@ session_spec yaml_session_spec(const run_inputs& in, const run_settings& s) {
     spec.seed = s.seed;
     spec.dut_file = in.dut_file;
     spec.resume = s.resume;
+    spec.traceability = s.traceability;
     return spec;
 }
 
@@ -328,9 +333,11 @@ run_outcome execute_run(registry::plugin_registry& plugins, const run_inputs& in
     run_context ctx(s.console, operator_in, out, err);
     ctx.set_estimate(static_cast<int>(in.steps.steps.size()), in.steps.total_bench_time_s());
     live_session session(plugins, ctx, yaml_session_spec(in, s));
+    std::vector<std::string> notes = in.notes;
+    if (!s.override_note.empty()) notes.push_back(s.override_note);
     const analysis_request request{s.out_dir,         in.proc.method,
                                    in.proc.method_parameters, in.proc.limits,
-                                   in.dut.nominal_sensitivity, in.notes,
+                                   in.dut.nominal_sensitivity, notes,
                                    bench_uncertainty(in.bench, s.monte_carlo || in.proc.uncertainty.monte_carlo, s.seed)};
     session.set_partial_analysis(request);
     const bool completed = run_steps(

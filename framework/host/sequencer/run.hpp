@@ -47,6 +47,12 @@ struct run_settings {
     bool monte_carlo = false;          ///< validate each point's uncertainty by Monte Carlo
     /// Continue the interrupted run whose record set is in out_dir (docs/cli.md, --resume).
     bool resume = false;
+    /// The run's traceability record (inputs/traceability.json, lab/traceability.hpp): written
+    /// into each new record set and given to the reports that take a `traceability` setting;
+    /// "" when the bench names no reference instrument.
+    std::string traceability;
+    /// The note of an overridden traceability guard, carried by every result; "" when none.
+    std::string override_note;
 };
 
 /// Exit codes, documented in docs/cli.md.
@@ -82,6 +88,14 @@ int exit_code_of(verdict v);
 
 /// "aborted" for exit_aborted, "failed" for any other code of a run that did not complete.
 const char* end_status(int code);
+
+/// A report that takes a lab file (pdf, dcc) needs one before anything moves: its own `lab`
+/// setting or the bench's `lab:`; one diagnostic per report without one (at `at` when given,
+/// else at the report's place in the procedure).
+void check_report_labs(const registry::plugin_registry& plugins,
+                       const std::vector<procedure::report_spec>& reports,
+                       const procedure::bench_description& bench, std::vector<diagnostic>& diags,
+                       const source_location* at = nullptr);
 
 class procedure_session;
 /// Drive the bench steps of the plan (everything before its analyze step) through `session`:

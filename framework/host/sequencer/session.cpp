@@ -5,6 +5,8 @@
 #include <ostream>
 
 #include "recordset/input_copies.hpp"
+#include "recordset/sha256.hpp"
+#include "triaxcal/output_file.hpp"
 #include "sequencer/run.hpp"
 #include "triaxcal/error.hpp"
 #include "triaxcal/method_support.hpp"
@@ -24,6 +26,20 @@ std::string clock(double s) {
 
 bool same_point(const procedure::excitation_point& a, const procedure::excitation_point& b) {
     return a.frequency_hz == b.frequency_hz && a.acceleration_mps2 == b.acceleration_mps2;
+}
+
+constexpr const char* traceability_file = "inputs/traceability.json";
+
+/// `r` with the run's traceability record as its `traceability` setting when the report takes
+/// one and the procedure left it empty.
+procedure::report_spec with_traceability(procedure::report_spec r, const fs::path& record) {
+    const auto& v = r.settings.values();
+    const auto t = v.find("traceability");
+    if (record.empty() || t == v.end() || !std::holds_alternative<std::string>(t->second) ||
+        !std::get<std::string>(t->second).empty())
+        return r;
+    r.settings.set("traceability", fs::absolute(record).lexically_normal().string());
+    return r;
 }
 
 }  // namespace
@@ -83,7 +99,12 @@ live_session::live_session(registry::plugin_registry& plugins, run_context& ctx,
       spec_(std::move(spec)),
       estimator_(estimator_parameter(spec_.method_parameters)),
       bus_(ctx.err()) {
-    for (const auto& r : spec_.reports) bus_.add(plugins_, with_bench_lab(r, *spec_.bench));
+    // The traceability record: written by open() into a new run's inputs/, kept by a resumed one.
+    const fs::path record = spec_.out_dir / traceability_file;
+    const bool has_record = spec_.resume ? fs::is_regular_file(record) : !spec_.traceability.empty();
+    for (const auto& r : spec_.reports)
+        bus_.add(plugins_, with_traceability(with_bench_lab(r, *spec_.bench),
+                                             has_record ? record : fs::path()));
     dir_.emplace(spec_.resume ? run_directory::claim_existing(spec_.out_dir)
                               : run_directory::claim_new(spec_.out_dir));
     journal_ = journal((spec_.out_dir / "journal.log").string());
@@ -139,6 +160,13 @@ void live_session::open() {
                             {"dut", spec_.dut_file},
                             {"budget", spec_.bench->budget ? spec_.bench->budget->file : ""},
                             {"lab", spec_.bench->lab_file}});
+        if (!spec_.traceability.empty()) {
+            // Not a copy: what the guard found of the bench's reference instruments when the run
+            // started (lab/traceability.hpp), kept so that the certificates cite it ever after.
+            write_file_atomically(spec_.out_dir / traceability_file, spec_.traceability);
+            meta.inputs.push_back({"traceability", traceability_file, spec_.traceability.size(),
+                                   recordset::sha256_hex(spec_.traceability)});
+        }
         for (const auto& i : meta.inputs) {
             if (i.role == "procedure") meta.procedure = i.file;
             if (i.role == "bench") meta.bench = i.file;

@@ -106,6 +106,9 @@ struct session_spec {
     /// already holds is not taken again, and mounting and excitation are deferred until an
     /// acquisition needs the bench.
     bool resume = false;
+    /// The run's traceability record (run_settings::traceability): written into a new record
+    /// set as inputs/traceability.json; "" none.
+    std::string traceability;
 };
 
 /// The analysis phase of a run: the record set read back from `record_dir` (raw data first, so

@@ -293,8 +293,57 @@ std::string method_reference(const std::string& method) {
     return {};
 }
 
+/// The traceability statement: each reference instrument with its own certificate
+/// (dcc:measuringEquipments; the certificate is stated in words, its hash not being known).
+void measuring_equipments(xml_writer& w, const run_info& run,
+                          const report_support::traceability_statement& t) {
+    if (t.standards.empty()) return;
+    w.start("dcc", "measuringEquipments");
+    text_element(w, "name", "Reference instruments of bench " + run.bench_id +
+                                " (metrological traceability)");
+    std::vector<std::string> about{
+        "The reference instruments of bench " + run.bench_id +
+        (t.source == "bench file" ? ", as its bench file names them," : ", as the lab file records them,") +
+        " and their own calibration certificates."};
+    if (t.override_) {
+        std::string assets;
+        for (const auto& a : t.override_->assets) assets += (assets.empty() ? "" : ", ") + a;
+        about.push_back("Traceability guard overridden: the run went ahead although " + assets +
+                        (t.override_->assets.size() == 1 ? " was" : " were") +
+                        " not shown to be in calibration. Overridden by " +
+                        t.override_->operator_name + " at " + t.override_->utc + ", reason: \"" +
+                        t.override_->reason + "\".");
+    }
+    text_element(w, "description", about);
+    for (const auto& s : t.standards) {
+        w.start("dcc", "measuringEquipment");
+        text_element(w, "name", s.name);
+        std::vector<std::string> lines;
+        lines.push_back(s.certificate.empty()
+                            ? std::string("Calibration certificate: not stated.")
+                            : "Calibration certificate " + s.certificate +
+                                  (s.issued_by.empty() ? "" : ", issued by " + s.issued_by) +
+                                  (s.date.empty() ? "" : ", of " + s.date) +
+                                  (s.traceable_to.empty() ? "" : ", traceable to " + s.traceable_to) +
+                                  ".");
+        if (!s.due.empty()) lines.push_back("Due for calibration: " + s.due + ".");
+        if (!s.status.empty()) lines.push_back("Traceability guard: " + s.status + ".");
+        text_element(w, "description", lines);
+        w.start("dcc", "identifications");
+        w.start("dcc", "identification");
+        w.element("dcc", "issuer", "calibrationLaboratory");
+        w.element("dcc", "value", s.identification);
+        text_element(w, "name", s.role.empty() ? std::string("Identification") : "Bench role " + s.role);
+        w.end();
+        w.end();
+        w.end();
+    }
+    w.end();
+}
+
 void measurement_results(xml_writer& w, const run_info& run, const calibration_result& r,
-                         const std::string& unit) {
+                         const std::string& unit,
+                         const report_support::traceability_statement& traceability) {
     w.start("dcc", "measurementResults");
     w.start("dcc", "measurementResult");
     text_element(w, "name", "Frequency response of the sensitivity matrix");
@@ -316,6 +365,7 @@ void measurement_results(xml_writer& w, const run_info& run, const calibration_r
     if (const std::string ref = method_reference(r.method); !ref.empty()) w.element("dcc", "reference", ref);
     w.end();
     w.end();
+    measuring_equipments(w, run, traceability);
 
     w.start("dcc", "results");
     int written = 0;
@@ -375,7 +425,7 @@ std::string write_certificate(const run_info& run, const calibration_result& res
     w.attribute("xmlns:si", si_ns);
     w.attribute("schemaVersion", "3.1.2");
     administrative_data(w, run, result, lab, options);
-    measurement_results(w, run, result, unit);
+    measurement_results(w, run, result, unit, options.traceability);
     w.end();
     return w.finish();
 }

@@ -6,6 +6,7 @@
 #include <string_view>
 
 #include "lab_info.hpp"
+#include "traceability_statement.hpp"
 #include "triaxcal/report.hpp"
 #include "triaxcal/result.hpp"
 
@@ -19,6 +20,9 @@ struct certificate_options {
     std::string dut_manufacturer;         ///< "" → "not stated"
     std::string dut_model;                ///< "" → not written
     std::string dut_serial;               ///< "" → not written
+    /// The reference instruments and their certificates, written as dcc:measuringEquipments
+    /// (report_support::load_traceability); none written when it lists none.
+    report_support::traceability_statement traceability;
 };
 
 /// The D-SI unit of a results unit ("V per m/s^2" → "\volt\second\tothe{2}\metre\tothe{-1}").

@@ -26,6 +26,7 @@ public:
         options_.dut_model = settings.string_or("dut_model", "");
         options_.dut_serial = settings.string_or("dut_serial", "");
         if (schema_dir_.empty()) schema_dir_ = TRIAXCAL_DCC_SCHEMA_DIR;
+        traceability_ = settings.string_or("traceability", "");
     }
 
     void on_result(const triaxcal::run_info& run, const triaxcal::calibration_result& r) override {
@@ -35,7 +36,9 @@ public:
             triaxcal::lab::load_report_lab(lab_, run.procedure, file, "dcc");
         std::string xml;
         try {
-            xml = triaxcal::dcc::write_certificate(run, r, lab, options_);
+            triaxcal::dcc::certificate_options o = options_;
+            o.traceability = triaxcal::report_support::load_traceability(traceability_, lab, run.bench_id);
+            xml = triaxcal::dcc::write_certificate(run, r, lab, o);
             triaxcal::dcc::validate_certificate(xml, schema_dir_);
         } catch (const triaxcal::error& e) {
             throw triaxcal::error(file.string() + ": cannot write: " + e.what());
@@ -48,6 +51,7 @@ public:
 private:
     std::string lab_;
     fs::path schema_dir_;
+    std::string traceability_;  ///< the run's inputs/traceability.json (set by the host); "" none
     triaxcal::dcc::certificate_options options_;
 };
 

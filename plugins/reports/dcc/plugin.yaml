@@ -10,6 +10,10 @@ parameters:
     type: string
     default: ""
     description: the lab file (triaxcal-lab/1); a relative path is relative to the procedure's directory ("" = the bench's lab:, which the host sets; triaxcal report --lab)
+  traceability:
+    type: string
+    default: ""
+    description: the run's traceability record (inputs/traceability.json, triaxcal-traceability/1), set by the host at the run and by triaxcal report DIR; "" = the lab file's reference_standards of the bench (docs/reports.md)
   customer:
     type: string
     default: ""

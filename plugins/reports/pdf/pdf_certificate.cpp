@@ -291,27 +291,49 @@ certificate_summary write_certificate(const std::filesystem::path& file, const r
     }
 
     d.heading("Metrological traceability");
-    const auto standards = lab.standards_of(run.bench_id);
-    if (standards.empty()) {
-        d.paragraph("The lab file " + lab.source + " records no reference standard of bench " +
-                    run.bench_id +
-                    ": the traceability of this calibration is not stated by this certificate.");
+    const report_support::traceability_statement& ts = o.traceability;
+    if (ts.standards.empty()) {
+        d.paragraph("Neither the bench file of bench " + run.bench_id + " nor the lab file " +
+                    lab.source +
+                    " states a reference instrument of this bench: the traceability of this "
+                    "calibration is not stated by this certificate.");
     } else {
+        bool all_stated = true;
+        for (const auto& s : ts.standards) all_stated = all_stated && !s.certificate.empty();
         d.paragraph(
-            "The measurements are traceable to the SI through the following reference standards of "
-            "bench " +
-                run.bench_id + " and their calibration certificates:",
+            std::string(all_stated ? "The measurements are traceable to the SI through the "
+                                     "following reference instruments of bench "
+                                   : "The reference instruments of bench ") +
+                run.bench_id + (ts.source == "bench file" ? ", as its bench file names them," :
+                                ", as the lab file " + lab.source + " records them,") +
+                " and their calibration certificates" +
+                (all_stated ? ":" : " (an instrument whose certificate is not stated is listed as such):"),
             false, true);
         std::vector<std::vector<std::string>> rows;
-        for (const auto* s : standards)
-            rows.push_back({s->name + "\n" + s->identification,
-                            s->certificate + "\n" + s->calibrated_by,
-                            (s->calibration_date.empty() ? "—" : s->calibration_date) +
-                                (s->due_date.empty() ? "" : "\ndue " + s->due_date)});
-        d.table({{"standard and its identification", 1.5, align::left},
+        for (const auto& s : ts.standards) {
+            std::string cert = s.certificate.empty() ? "certificate not stated" : s.certificate;
+            if (!s.issued_by.empty()) cert += "\n" + s.issued_by;
+            if (!s.traceable_to.empty()) cert += "\ntraceable to " + s.traceable_to;
+            std::string when = s.date.empty() ? "—" : s.date;
+            if (!s.due.empty()) when += "\ndue " + s.due;
+            if (s.status == "overridden") when += "\nOVERRIDDEN";
+            rows.push_back({s.name + "\n" + s.identification, cert, when});
+        }
+        d.table({{"instrument and its identification", 1.5, align::left},
                  {"its certificate, issued by", 2.2, align::left},
                  {"calibrated", 0.8, align::left}},
                 rows);
+    }
+    if (ts.override_) {
+        std::string assets;
+        for (const auto& a : ts.override_->assets) assets += (assets.empty() ? "" : ", ") + a;
+        const bool one = ts.override_->assets.size() == 1;
+        d.paragraph("Traceability guard overridden: the run went ahead although the reference " +
+                    std::string(one ? "instrument " : "instruments ") + assets +
+                    (one ? " was" : " were") +
+                    " not shown to be in calibration (see the table above). Overridden by " +
+                    ts.override_->operator_name + " at " + ts.override_->utc + ", reason: \"" +
+                    ts.override_->reason + "\".");
     }
 
     if (!r.notes.empty()) {

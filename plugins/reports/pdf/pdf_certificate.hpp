@@ -7,6 +7,7 @@
 #include <string>
 
 #include "lab_info.hpp"
+#include "traceability_statement.hpp"
 #include "triaxcal/report.hpp"
 #include "triaxcal/result.hpp"
 
@@ -21,6 +22,9 @@ struct certificate_options {
     std::string item_condition;                           ///< "" → "not stated"
     std::string date_of_receipt;                          ///< "" → "not stated"
     std::string issue_date;  ///< "" → the UTC date the certificate is written
+    /// The reference instruments and their certificates (report_support::load_traceability: the
+    /// run's traceability record, else the lab file's reference standards of the bench).
+    report_support::traceability_statement traceability;
 };
 
 struct certificate_summary {

@@ -24,6 +24,7 @@ public:
         options_.item_condition = settings.string_or("item_condition", "");
         options_.date_of_receipt = settings.string_or("date_of_receipt", "");
         options_.issue_date = settings.string_or("issue_date", "");
+        traceability_ = settings.string_or("traceability", "");
     }
 
     void on_result(const triaxcal::run_info& run, const triaxcal::calibration_result& r) override {
@@ -33,7 +34,9 @@ public:
         std::error_code ec;
         fs::create_directories(run.output_dir, ec);
         try {
-            triaxcal::pdf::write_certificate(file, run, r, lab, options_);
+            triaxcal::pdf::certificate_options o = options_;
+            o.traceability = triaxcal::report_support::load_traceability(traceability_, lab, run.bench_id);
+            triaxcal::pdf::write_certificate(file, run, r, lab, o);
         } catch (const triaxcal::error& e) {
             throw triaxcal::error(file.string() + ": no certificate written: " + e.what());
         }
@@ -44,6 +47,7 @@ public:
 
 private:
     std::string lab_;
+    std::string traceability_;  ///< the run's inputs/traceability.json (set by the host); "" none
     triaxcal::pdf::certificate_options options_;
 };
 

@@ -7,11 +7,12 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo cairo-svg cairo-pdf cairo
 pkg_check_modules(PANGOCAIRO REQUIRED IMPORTED_TARGET pangocairo)
 
 add_library(triaxcal_report_support STATIC
-  lab_info.cpp gum_rounding.cpp report_text.cpp plot.cpp result_plots.cpp records.cpp)
+  lab_info.cpp gum_rounding.cpp report_text.cpp plot.cpp result_plots.cpp records.cpp
+  traceability_statement.cpp)
 target_include_directories(triaxcal_report_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(triaxcal_report_support
   PUBLIC triaxcal_sdk PkgConfig::CAIRO PkgConfig::PANGOCAIRO
-  PRIVATE triaxcal_yaml_check yaml-cpp)
+  PRIVATE triaxcal_yaml_check yaml-cpp nlohmann_json::nlohmann_json)
 set_target_properties(triaxcal_report_support PROPERTIES
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 
