@@ -29,7 +29,7 @@ foreach(source ${fuzz_sources})
     -fsanitize=fuzzer,${triaxcal_sanitizers} ${triaxcal_sanitize_options})
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,${triaxcal_sanitizers})
   target_link_libraries(${name} PRIVATE triaxcal_host)
-  if(name MATCHES "^fuzz_(lab_file|record_plot)$")
+  if(name MATCHES "^fuzz_(lab_file|record_plot|traceability_record)$")
     target_link_libraries(${name} PRIVATE triaxcal_report_support)
   endif()
   # Fuzzers read the source tree's inputs (plugin manifests, example bench) in place.

@@ -34,7 +34,7 @@ TEST_P(lab_store_cli, a_run_records_its_calibration_and_history_shows_it) {
     const std::string assets = it::source("examples/assets/assets.csv");
     auto r = triaxcal_cli({"asset", "import", assets, "--db", locator});
     ASSERT_EQ(r.code, 0) << r.err;
-    EXPECT_NE(r.out.find("imported 3 assets"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("imported 4 assets"), std::string::npos) << r.out;
 
     const fs::path run = dir / "run";
     r = triaxcal_cli({"run", it::source("procedures/method3-matrix.yaml"), "--yes", "--quiet",
@@ -154,6 +154,14 @@ TEST(lab_store_cli_errors, a_run_whose_dut_is_not_an_asset_says_so_and_passes) {
     const fs::path dir = make_temp_dir("lab-run");
     const std::string db = (dir / "lab.db").string();
     ASSERT_EQ(triaxcal_cli({"db", "migrate", "--db", db}).code, 0);
+    // The bench's reference instruments are assets (the traceability guard checks them); the DUT
+    // is not.
+    for (const char* id : {"LDV-0001", "DAQ-0007"})
+        ASSERT_EQ(triaxcal_cli({"asset", "add", id, "--serial", "S", "--model", "M", "--kind",
+                                "reference", "--manufacturer", "A", "--owner", "lab", "--location",
+                                "bench", "--interval-days", "730", "--db", db})
+                      .code,
+                  0);
     const auto r = triaxcal_cli({"run", it::source("procedures/method3-matrix.yaml"), "--yes",
                                  "--quiet", "--out", (dir / "run").string(), "--db", db});
     EXPECT_EQ(r.code, 0) << r.err;
