@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <iostream>
 
+#include "recordset/confined_file.hpp"
 #include "recordset/recordset_io.hpp"
+#include "recordset/sha256.hpp"
 #include "sequencer/offline_analysis.hpp"
 #include "sequencer/report_bus.hpp"
 #include "sequencer/run.hpp"
@@ -70,9 +72,18 @@ parameter_map settings_for(const registry::manifest& m, const fs::path& dir, con
     }
     // The traceability record the run kept (its reference instruments and their certificates,
     // as the guard found them when it started): the same statement as the run's own reports.
+    // It is checked against the index first: a certificate never cites an edited record.
     if (takes(m, "traceability"))
-        if (const recordset::input_copy* copy = meta.input("traceability"))
+        if (const recordset::input_copy* copy = meta.input("traceability")) {
+            const std::string text = recordset::read_confined(dir, copy->file, copy->bytes,
+                                                              (dir / "recordset.yaml").string());
+            if (recordset::sha256_hex(text) != copy->sha256)
+                throw report_request_error(
+                    "DIR", (dir / copy->file).string() +
+                               ": changed since the run wrote it (its SHA-256 differs from the "
+                               "record set's index); no certificate cites it");
             given["traceability"] = fs::absolute(dir / copy->file).lexically_normal().string();
+        }
     parameter_map out;
     std::vector<diagnostic> diags;
     registry::check_parameters(m, given, "settings", "<command line>", out, diags);

@@ -14,6 +14,7 @@
 #include <sstream>
 
 #include "run_helpers.hpp"
+#include "lab/calibrations.hpp"
 #include "store/database.hpp"
 #include "store_fixture.hpp"
 
@@ -287,10 +288,29 @@ TEST_P(traceability_guard, an_override_runs_and_is_recorded_with_who_and_why) {
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_EQ(section(pdf_text(later / "certificate.pdf"), "Metrological traceability", "Authorisation"),
               section(pdf, "Metrological traceability", "Authorisation"));
-    // `db record` of the same run later reads the same override (here: refused as a duplicate,
-    // so the reason is checked through a copy whose results differ).
-    r = triaxcal_cli({"db", "record", run.string(), "--db", locator});
+    // A record edited after the run (the override's reason rewritten) is refused by `db record`
+    // and by `report`: nothing recorded, no certificate written.
+    const fs::path copy = dir / "edited";
+    fs::copy(run, copy, fs::copy_options::recursive);
+    {
+        std::string t = read_text(copy / "inputs" / "traceability.json");
+        t = std::regex_replace(t, std::regex("the only vibrometer"), "the only vibrometrr");
+        std::ofstream(copy / "inputs" / "traceability.json", std::ios::trunc) << t;
+        auto res = it::read_json(copy / "results.json");
+        res["run"]["finished_utc"] = "2027-01-01T00:00:00Z";  // other results than the run's
+        std::ofstream(copy / "results.json", std::ios::trunc) << res.dump(2);
+    }
+    r = triaxcal_cli({"db", "record", copy.string(), "--db", locator});
     EXPECT_EQ(r.code, 4);
+    EXPECT_NE(r.err.find("traceability.json: changed since the run wrote it"), std::string::npos) << r.err;
+    r = triaxcal_cli({"report", copy.string(), "--format", "pdf", "--out", (dir / "edited-report").string()});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("changed since the run wrote it"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "edited-report" / "certificate.pdf"));
+    auto db = store::database::open(locator);
+    long long n = 0;
+    db->session() << "SELECT count(*) FROM calibrations", soci::into(n);
+    EXPECT_EQ(n, 1);
 }
 
 TEST_P(traceability_guard, a_lua_run_overridden_carries_the_reason_in_its_results) {
@@ -304,6 +324,54 @@ TEST_P(traceability_guard, a_lua_run_overridden_carries_the_reason_in_its_result
     EXPECT_NE(notes.find("Lua override"), std::string::npos) << notes;
     EXPECT_EQ(it::read_json(run / "inputs" / "traceability.json")["override"]["reason"], "Lua override");
     EXPECT_NE(pdf_text(run / "certificate.pdf").find("Lua override"), std::string::npos);
+}
+
+// A reference named by asset alone: its last calibration in the store is cited (certificate
+// number and date), resolved when the run starts and kept, so `report DIR` says the same after the
+// store has changed.
+TEST_P(traceability_guard, a_store_calibration_of_the_reference_is_cited_and_kept_with_the_run) {
+    // First the vibrometer itself is calibrated on a bench that does not name it (a DUT file
+    // whose id is the asset's), and the store issues that calibration a certificate number.
+    std::string first = read_text(bench("LDV-0001", ""));
+    first = std::regex_replace(first, std::regex("    asset: LDV-0001[^\\n]*\\n"), "");
+    std::ofstream(dir / "first-bench.yaml") << first;
+    std::string dut = read_text(it::source("examples/duts/mems-sim.yaml"));
+    dut = std::regex_replace(dut, std::regex("id: MEMS-SIM-0001"), "id: LDV-0001");
+    std::ofstream(dir / "ldv-as-dut.yaml") << dut;
+    auto r = triaxcal_cli({"run", procedure((dir / "first-bench.yaml").string()), "--bench", (dir / "first-bench.yaml").string(),
+                           "--dut", (dir / "ldv-as-dut.yaml").string(), "--yes", "--quiet", "--out",
+                           (dir / "first").string(), "--db", locator});
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    ASSERT_NE(r.out.find("recorded calibration 1 of asset LDV-0001"), std::string::npos) << r.out;
+    std::string number;
+    {
+        auto db = store::database::open(locator);
+        number = lab::issue_certificate_number(*db, "sim-lf-bench", 1);
+    }
+    const std::string finished = it::read_json(dir / "first" / "results.json")["run"]["finished_utc"];
+
+    // Then a run on the bench naming LDV-0001 without a certificate of its own.
+    const std::string b = bench("LDV-0001", "");
+    const fs::path run = dir / "run";
+    r = triaxcal_cli({"run", procedure(b), "--yes", "--quiet", "--out", run.string(), "--db", locator});
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    const auto ref = it::read_json(run / "inputs" / "traceability.json")["references"][0];
+    EXPECT_EQ(ref["certificate"]["number"], number);
+    EXPECT_EQ(ref["certificate"]["source"], "lab store");
+    EXPECT_EQ(ref["certificate"]["calibration_id"], 1);
+    EXPECT_EQ(ref["certificate"]["date"], finished.substr(0, 10));
+    EXPECT_EQ(ref["check"]["status"], "in calibration");
+    const std::string statement =
+        section(pdf_text(run / "certificate.pdf"), "Metrological traceability", "Authorisation");
+    EXPECT_NE(statement.find(number), std::string::npos) << statement;
+    EXPECT_NE(statement.find("this laboratory (lab store calibration #1, bench"), std::string::npos) << statement;
+
+    // The store moves on (the vibrometer retired); the run's certificates do not.
+    ASSERT_EQ(triaxcal_cli({"asset", "retire", "LDV-0001", "--db", locator}).code, 0);
+    r = triaxcal_cli({"report", run.string(), "--format", "pdf", "--out", (dir / "later").string()});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(section(pdf_text(dir / "later" / "certificate.pdf"), "Metrological traceability", "Authorisation"),
+              statement);
 }
 
 INSTANTIATE_TEST_SUITE_P(engines, traceability_guard,
