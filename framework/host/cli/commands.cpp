@@ -38,8 +38,9 @@ constexpr const char* usage_text = R"(usage: triaxcal <command> [options]
 
 commands:
   run PROCEDURE [--bench FILE] [--dut FILE] [--out DIR] [--seed N] [--yes] [--realtime] [--quiet]
-      [--monte-carlo]
+      [--monte-carlo] [--db PATH|URL] [--override REASON]
       run a calibration procedure on the bench; writes the record set and the reports to DIR
+      (refused when a reference instrument fails the traceability guard, unless --override)
   run --resume DIR [--bench FILE] [--dut FILE] [--yes] [--realtime] [--quiet] [--monte-carlo]
       finish an interrupted run: the acquisitions not in DIR's record set, then the analysis
   validate FILE [--bench FILE] [--dut FILE]

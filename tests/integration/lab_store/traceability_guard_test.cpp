@@ -380,7 +380,15 @@ INSTANTIATE_TEST_SUITE_P(engines, traceability_guard,
 // Without a store the guard does not run, and says so; the statement still comes from the bench.
 TEST(traceability_guard_no_store, references_are_not_checked_and_the_statement_is_the_benchs) {
     const fs::path home = make_temp_dir("trace-nostore");
-    setenv("XDG_DATA_HOME", (home / "data").c_str(), 1);  // no default store file there
+    // No default store file there (the old value comes back at the end of the test).
+    const char* was = std::getenv("XDG_DATA_HOME");
+    const std::string old_data_home = was ? was : "";
+    struct restore {
+        std::string value;
+        bool had;
+        ~restore() { had ? setenv("XDG_DATA_HOME", value.c_str(), 1) : unsetenv("XDG_DATA_HOME"); }
+    } restore_data_home{old_data_home, was != nullptr};
+    setenv("XDG_DATA_HOME", (home / "data").c_str(), 1);
     unsetenv("TRIAXCAL_DB");
     const fs::path run = home / "run";
     const fs::path proc = home / "p.yaml";
@@ -406,7 +414,22 @@ TEST(traceability_guard_no_store, references_are_not_checked_and_the_statement_i
     const std::string pdf = pdf_text(run / "certificate.pdf");
     EXPECT_NE(pdf.find("PTB-1.71-2026-0815"), std::string::npos);
     EXPECT_EQ(it::read_json(run / "results.json")["notes"].dump().find("overridden"), std::string::npos);
-    unsetenv("XDG_DATA_HOME");
+}
+
+// A store in use that cannot be read stops the run before anything moves; validate notes it.
+TEST(traceability_guard_no_store, a_store_that_is_down_stops_the_run_and_is_a_note_for_validate) {
+    const fs::path home = make_temp_dir("trace-down");
+    const std::string url = postgres_cluster::unreachable_url();
+    const std::string proc = it::source("procedures/method3-matrix.yaml");
+    auto r = triaxcal_cli({"run", proc, "--yes", "--quiet", "--out", (home / "run").string(), "--db", url});
+    EXPECT_EQ(r.code, 4) << r.out << r.err;
+    EXPECT_NE(r.err.find("error: cannot check the bench's reference instruments: "), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("; nothing moved"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(home / "run"));
+    r = triaxcal_cli({"validate", proc, "--db", url});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_NE(r.out.find("note: the lab store could not be read ("), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("): the reference instruments are not checked"), std::string::npos) << r.out;
 }
 
 // A Lua procedure whose pdf report has no lab file is refused in plan mode, as a YAML one is.
