@@ -298,7 +298,9 @@ certificate_summary write_certificate(const std::filesystem::path& file, const r
                     " states a reference instrument of this bench: the traceability of this "
                     "calibration is not stated by this certificate.");
     } else {
-        bool all_stated = true;
+        // Traceability to the SI is claimed only when every instrument's certificate is stated and
+        // no instrument went unchecked by an overridden guard.
+        bool all_stated = !ts.override_;
         for (const auto& s : ts.standards) all_stated = all_stated && !s.certificate.empty();
         d.paragraph(
             std::string(all_stated ? "The measurements are traceable to the SI through the "
@@ -307,7 +309,9 @@ certificate_summary write_certificate(const std::filesystem::path& file, const r
                 run.bench_id + (ts.source == "bench file" ? ", as its bench file names them," :
                                 ", as the lab file " + lab.source + " records them,") +
                 " and their calibration certificates" +
-                (all_stated ? ":" : " (an instrument whose certificate is not stated is listed as such):"),
+                (all_stated ? ":"
+                 : ts.override_ ? " (the traceability guard was overridden: see below):"
+                                : " (an instrument whose certificate is not stated is listed as such):"),
             false, true);
         std::vector<std::vector<std::string>> rows;
         for (const auto& s : ts.standards) {

@@ -206,7 +206,8 @@ TEST_P(traceability_guard, in_calibration_references_pass_and_the_certificates_c
 
     const std::string pdf = pdf_text(run / "certificate.pdf");
     const std::string statement = section(pdf, "Metrological traceability", "Authorisation");
-    for (const char* s : {"as its bench file names them", "Acme Optics Laser Doppler vibrometer (reference)",
+    for (const char* s : {"The measurements are traceable to the SI through the following reference instruments",
+                          "as its bench file names them", "Acme Optics Laser Doppler vibrometer (reference)",
                           "asset LDV-0001, serial LDV-5000-0815", "PTB-1.71-2026-0815",
                           "Physikalisch-Technische Bundesanstalt", "traceable to the SI", "2026-03-02",
                           "due 2028-03-01", "asset DAQ-0007, serial DG24-0007", "EVCL-E-2026-1120"})
@@ -276,6 +277,9 @@ TEST_P(traceability_guard, an_override_runs_and_is_recorded_with_who_and_why) {
               std::string::npos)
         << pdf;
     EXPECT_NE(pdf.find("Overridden by Erika Beispiel at "), std::string::npos);
+    // No claim of traceability to the SI for a run whose guard was overridden.
+    EXPECT_EQ(pdf.find("The measurements are traceable to the SI"), std::string::npos);
+    EXPECT_NE(pdf.find("(the traceability guard was overridden: see below)"), std::string::npos);
     EXPECT_NE(pdf.find(why), std::string::npos);
     EXPECT_NE(pdf.find("OVERRIDDEN"), std::string::npos);
     const std::string dcc = read_text(run / "certificate.dcc.xml");
