@@ -48,6 +48,14 @@ const command_spec& campaign() {
         op.value_name = "NAME";
         op.help = "who records (default $TRIAXCAL_OPERATOR, else the login)";
         c.options.push_back(op);
+        option_spec override_guard;
+        override_guard.name = "override";
+        override_guard.value_name = "REASON";
+        override_guard.help =
+            "run (or resume) although a reference instrument of the bench fails the traceability "
+            "guard; the reason, who gave it and the assets are recorded with every DUT's run, "
+            "calibration and certificates";
+        c.options.push_back(override_guard);
         return c;
     }();
     return s;

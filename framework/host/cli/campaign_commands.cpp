@@ -8,10 +8,12 @@
 #include "cli/command_specs.hpp"
 #include "cli/commands.hpp"
 #include "cli/summary.hpp"
+#include "cli/traceability_guard.hpp"
 #include "lab/campaign_file.hpp"
 #include "lab/campaign_runner.hpp"
 #include "lab/campaign_store.hpp"
 #include "lab/campaign_summary.hpp"
+#include "procedure/loader.hpp"
 #include "recordset/sha256.hpp"
 #include "sequencer/resume_inputs.hpp"
 #include "sequencer/run_directory.hpp"
@@ -48,9 +50,23 @@ fs::path default_campaign_dir(const std::string& id) {
     return dir;
 }
 
-lab::campaign_settings settings_of(const arguments& a, std::istream& in, std::ostream& out,
-                                   std::ostream& err) {
+/// The traceability guard over the campaign's bench, before anything is written or moves (the
+/// same check as `run`'s: docs/lab-store.md, "Traceability guard"); its notes are printed.
+traceability_outcome guard_campaign(const lab::campaign_definition& def,
+                                    const registry::plugin_registry& plugins, const arguments& a,
+                                    std::ostream& out) {
+    const procedure::bench_description bench = procedure::load_bench(def.bench, plugins);
+    traceability_outcome t = guard_references(bench, a.option("db"), override_reason(a),
+                                              guard_mode::run);
+    for (const auto& n : t.notes) out << "note: " << n << '\n';
+    return t;
+}
+
+lab::campaign_settings settings_of(const arguments& a, const traceability_outcome& trace,
+                                   std::istream& in, std::ostream& out, std::ostream& err) {
     lab::campaign_settings s;
+    s.traceability = trace.record;
+    s.override_note = trace.override_note;
     s.console.assume_yes = a.flag("yes");
     s.console.realtime = a.flag("realtime");
     s.console.quiet = a.flag("quiet");
@@ -129,6 +145,7 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
                                               store::creation::refused);
             const auto items = lab::resolve_campaign_items(*db, def);
             lab::check_campaign_inputs(plugins, def, items);
+            const traceability_outcome trace = guard_campaign(def, plugins, a, out);
             return refusing(err, [&] {
                 if (const auto old = lab::find_campaign(*db, def.id)) throw_exists(*db, *old);
                 const fs::path dir =
@@ -157,8 +174,8 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
                     << (def.name.empty() ? "" : " \"" + def.name + "\"") << ", " << items.size()
                     << (items.size() == 1 ? " DUT" : " DUTs") << ", output " << row.out_dir
                     << ", store " << store::printable_locator(db->locator()) << '\n';
-                return lab::run_campaign(*db, plugins, def, row, settings_of(a, in, out, err), in,
-                                         out, err);
+                return lab::run_campaign(*db, plugins, def, row, settings_of(a, trace, in, out, err),
+                                         in, out, err);
             });
         }
         if (action == "resume") {
@@ -182,14 +199,16 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
                         " started (its SHA-256 differs from the one recorded): restore it to "
                         "resume the campaign as it was planned; nothing done");
                 const lab::campaign_definition def = lab::parse_campaign(text, row.file, plugins);
+                // The references are checked again: they may have fallen due since the start.
+                const traceability_outcome trace = guard_campaign(def, plugins, a, out);
                 lab::campaign_lock lock(*db, row.id, row.out_dir);
                 row = lab::require_campaign(*db, row.id);  // as it is now that it is ours
                 lab::set_campaign_status(*db, row.id, "running");
                 out << "triaxcal " << TRIAXCAL_VERSION << ": resuming campaign " << row.id << ", "
                     << done_count(row) << " of " << row.items.size() << " DUTs done, output "
                     << row.out_dir << '\n';
-                return lab::run_campaign(*db, plugins, def, row, settings_of(a, in, out, err), in,
-                                         out, err);
+                return lab::run_campaign(*db, plugins, def, row, settings_of(a, trace, in, out, err),
+                                         in, out, err);
             });
         }
         if (action == "list") {

@@ -12,6 +12,7 @@
 
 #include "cli/command_specs.hpp"
 #include "cli/commands.hpp"
+#include "cli/traceability_guard.hpp"
 #include "lab/asset_csv.hpp"
 #include "lab/assets.hpp"
 #include "lab/calibrations.hpp"
@@ -185,7 +186,11 @@ int asset(const std::vector<std::string>& args, std::ostream& out, std::ostream&
                                                  {"bench_id", c.bench_id},
                                                  {"certificate_number", c.certificate_number},
                                                  {"record_set_path", c.record_set_path},
-                                                 {"record_set_sha256", c.record_set_sha256}});
+                                                 {"record_set_sha256", c.record_set_sha256},
+                                                 {"override_reason",
+                                                  c.override_reason.empty()
+                                                      ? nlohmann::json(nullptr)
+                                                      : nlohmann::json(c.override_reason)}});
                 out << j.dump(2) << '\n';
                 return static_cast<int>(sequencer::exit_pass);
             }
@@ -379,14 +384,8 @@ int record_finished_run(const arguments& a, const fs::path& run_dir, int code, s
                         std::ostream& err) {
     std::error_code ec;
     if (!fs::is_regular_file(run_dir / "results.json", ec)) return code;  // nothing finished
-    const bool asked = !a.option("db").empty() || std::getenv("TRIAXCAL_DB");
-    std::string locator;
-    try {
-        locator = store::resolve_locator(a.option("db"));
-    } catch (const store::store_error&) {
-        return code;  // no store given and nowhere to look for one
-    }
-    if (!asked && !fs::exists(locator, ec)) return code;  // no store in use
+    const std::string locator = store_in_use(a.option("db"));  // the guard's rule too
+    if (locator.empty()) return code;  // no store in use
     const int recorded = guarded_command(err, [&] {
         lab::calibration_record c = lab::describe_run(run_dir, a.option("state", "as-found"), "");
         auto d = store::database::open(locator);

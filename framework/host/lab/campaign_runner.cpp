@@ -372,6 +372,8 @@ int run_campaign(store::database& db, registry::plugin_registry& plugins,
             sequencer::run_settings rs;
             rs.console = s.console;
             rs.monte_carlo = s.monte_carlo;
+            rs.traceability = s.traceability;
+            rs.override_note = s.override_note;
             rs.out_dir = dir;
             rs.seed = row.seed + static_cast<unsigned long long>(item.position) - 1;
             item.run_dir = dir.string();
@@ -399,6 +401,8 @@ int run_campaign(store::database& db, registry::plugin_registry& plugins,
         sequencer::run_settings rs;
         rs.console = s.console;
         rs.monte_carlo = s.monte_carlo;
+        rs.traceability = s.traceability;
+        rs.override_note = s.override_note;
         rs.out_dir = dir;
         std::vector<std::string> differences;
         if (resume) {

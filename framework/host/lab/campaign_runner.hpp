@@ -30,6 +30,11 @@ struct campaign_settings {
     sequencer::console_options console;
     bool monte_carlo = false;
     std::string operator_name;  ///< "" : default_operator()
+    /// The traceability guard's outcome over the campaign's bench (cli/traceability_guard.hpp),
+    /// checked before the campaign starts or resumes: every DUT's run keeps the record and, when
+    /// the guard was overridden, carries the note (run_settings::traceability, override_note).
+    std::string traceability;
+    std::string override_note;
     /// Prints a DUT's run as `triaxcal run` does (its summary and end lines).
     std::function<void(const sequencer::run_outcome&, const std::filesystem::path&)> print_run;
 };

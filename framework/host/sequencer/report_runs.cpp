@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <iostream>
 
+#include "recordset/confined_file.hpp"
 #include "recordset/recordset_io.hpp"
+#include "recordset/sha256.hpp"
 #include "sequencer/offline_analysis.hpp"
 #include "sequencer/report_bus.hpp"
 #include "sequencer/run.hpp"
@@ -46,23 +48,21 @@ std::vector<run_record> read_runs(const std::vector<fs::path>& dirs) {
 
 namespace {
 
-bool takes_lab(const registry::manifest& m) {
+bool takes(const registry::manifest& m, const std::string& setting) {
     return std::any_of(m.parameters.begin(), m.parameters.end(),
-                       [](const registry::parameter_spec& p) { return p.name == "lab"; });
+                       [&](const registry::parameter_spec& p) { return p.name == setting; });
 }
+bool takes_lab(const registry::manifest& m) { return takes(m, "lab"); }
 
 /// The report's settings: the run's own (its recorded procedure's, when it names the format), the
 /// lab file (--lab, else the copy of the bench's `lab:` the run kept), manifest defaults.
 /// `dir` null: runs without a directory (results from the lab store), --lab or nothing.
 parameter_map settings_for(const registry::manifest& m, const fs::path* dir, const std::string& lab) {
     YAML::Node given(YAML::NodeType::Map);
+    recordset::run_metadata meta;
+    if (dir) meta = recordset::read_metadata(*dir);
     if (takes_lab(m)) {
-        const recordset::input_copy* copy = nullptr;
-        recordset::run_metadata meta;
-        if (dir && lab.empty()) {
-            meta = recordset::read_metadata(*dir);
-            copy = meta.input("lab");
-        }
+        const recordset::input_copy* copy = dir && lab.empty() ? meta.input("lab") : nullptr;
         if (!lab.empty())
             given["lab"] = fs::absolute(lab).lexically_normal().string();
         else if (copy)
@@ -74,6 +74,20 @@ parameter_map settings_for(const registry::manifest& m, const fs::path* dir, con
                                   : std::string("results from the lab store keep none")) +
                              "); give --lab FILE");
     }
+    // The traceability record the run kept (its reference instruments and their certificates,
+    // as the guard found them when it started): the same statement as the run's own reports.
+    // It is checked against the index first: a certificate never cites an edited record.
+    if (dir && takes(m, "traceability"))
+        if (const recordset::input_copy* copy = meta.input("traceability")) {
+            const std::string text = recordset::read_confined(*dir, copy->file, copy->bytes,
+                                                              (*dir / "recordset.yaml").string());
+            if (recordset::sha256_hex(text) != copy->sha256)
+                throw report_request_error(
+                    "DIR", (*dir / copy->file).string() +
+                               ": changed since the run wrote it (its SHA-256 differs from the "
+                               "record set's index); no certificate cites it");
+            given["traceability"] = fs::absolute(*dir / copy->file).lexically_normal().string();
+        }
     parameter_map out;
     std::vector<diagnostic> diags;
     registry::check_parameters(m, given, "settings", "<command line>", out, diags);

@@ -33,7 +33,11 @@ protected:
         std::ofstream(assets) << "id,serial,model,kind,manufacturer,owner,location,interval_days\n"
                                  "M-1,S1,MEMS-3A,dut,sim,lab,sim bench,365\n"
                                  "M-2,S2,MEMS-3A,dut,sim,lab,sim bench,365\n"
-                                 "M-3,S3,MEMS-3B,dut,sim,lab,sim bench,365\n";
+                                 "M-3,S3,MEMS-3B,dut,sim,lab,sim bench,365\n"
+                                 // The sim bench's reference instruments (its asset: keys), in
+                                 // calibration by their bench-file certificates.
+                                 "LDV-0001,LDV-5000-0815,LDV,reference,Acme,lab,sim bench,730\n"
+                                 "DAQ-0007,DG24-0007,DAQ,reference,Acme,lab,sim bench,730\n";
         auto r = triaxcal_cli({"asset", "import", assets.string(), "--db", locator});
         ASSERT_EQ(r.code, 0) << r.err;
         std::ifstream good_in(it::source("examples/duts/mems-sim.yaml"));
@@ -244,6 +248,11 @@ void interrupt_item(const std::string& locator, int position, const std::string&
     s << "UPDATE campaign_items SET status = 'running', verdict = NULL, calibration_id = NULL, "
          "run_dir = :d WHERE campaign_id = 'Q-1' AND position = :p",
         soci::use(run_dir), soci::use(position);
+    // As if the calibration's transaction had never committed: its due date goes with it.
+    s << "UPDATE assets SET current_due_id = NULL, current_due_utc = NULL WHERE current_due_id IN "
+         "(SELECT id FROM due_dates WHERE calibration_id = :c)",
+        soci::use(cal);
+    s << "DELETE FROM due_dates WHERE calibration_id = :c", soci::use(cal);
     s << "DELETE FROM calibration_points WHERE calibration_id = :c", soci::use(cal);
     s << "DELETE FROM calibrations WHERE id = :c", soci::use(cal);
     s << "UPDATE campaigns SET status = 'aborted' WHERE id = 'Q-1'";
@@ -290,7 +299,13 @@ TEST_P(campaign_cli, a_directory_that_cannot_be_resumed_is_kept_and_the_dut_run_
 }
 
 TEST_P(campaign_cli, a_lua_batch_records_each_registered_dut) {
-    auto r = triaxcal_cli({"asset", "import", it::source("examples/assets/assets.csv"), "--db", locator});
+    // The shipped DUT assets (the fixture has the bench's reference instruments already).
+    std::ifstream shipped(it::source("examples/assets/assets.csv"));
+    std::ofstream duts(dir / "duts.csv");
+    for (std::string line; std::getline(shipped, line);)
+        if (line.rfind("LDV-0001,", 0) != 0 && line.rfind("DAQ-0007,", 0) != 0) duts << line << '\n';
+    duts.close();
+    auto r = triaxcal_cli({"asset", "import", (dir / "duts.csv").string(), "--db", locator});
     ASSERT_EQ(r.code, 0) << r.err;
     r = triaxcal_cli({"run", it::source("procedures/qualification.lua"), "--yes", "--quiet", "--db",
                       locator, "--out", (dir / "lua").string()});
@@ -323,6 +338,40 @@ TEST_P(campaign_cli, a_lua_procedure_runs_each_dut_under_the_campaigns_limits) {
     EXPECT_EQ(summary["verdicts"]["pass"], 2);
     auto s = triaxcal_cli({"asset", "show", "M-3", "--db", locator, "--format", "json"});
     EXPECT_EQ(nlohmann::json::parse(s.out)["calibrations"].size(), 1u);
+}
+
+// The traceability guard holds for campaigns as for runs: a reference instrument of the bench
+// that fails it refuses the campaign before anything is written; --override runs it and every
+// DUT's calibration records why.
+TEST_P(campaign_cli, a_reference_that_fails_the_traceability_guard_refuses_the_campaign) {
+    ASSERT_EQ(triaxcal_cli({"asset", "retire", "LDV-0001", "--reason", "sent for repair", "--db",
+                            locator}).code, 0);
+    const fs::path out = dir / "out";
+    auto r = triaxcal_cli({"campaign", "run", (dir / "campaign.yaml").string(), "--yes", "--quiet",
+                           "--db", locator, "--out", out.string()});
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("LDV-0001"), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find("--override"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+    r = triaxcal_cli({"campaign", "list", "--db", locator, "--format", "json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    EXPECT_TRUE(nlohmann::json::parse(r.out).empty()) << r.out;
+
+    r = triaxcal_cli({"campaign", "run", (dir / "campaign.yaml").string(), "--yes", "--quiet",
+                      "--db", locator, "--out", out.string(), "--override",
+                      "vibrometer back from repair, certificate pending"});
+    EXPECT_EQ(r.code, 1) << r.out << r.err;  // M-3 fails, as without the guard
+    for (const char* a : {"M-1", "M-2", "M-3"}) {
+        auto s = triaxcal_cli({"asset", "show", a, "--db", locator, "--format", "json"});
+        ASSERT_EQ(s.code, 0) << s.err;
+        const auto cals = nlohmann::json::parse(s.out)["calibrations"];
+        ASSERT_EQ(cals.size(), 1u) << a;
+        EXPECT_NE(cals[0]["override_reason"].get<std::string>().find(
+                      "vibrometer back from repair, certificate pending"),
+                  std::string::npos)
+            << a << ": " << cals[0];
+    }
+    EXPECT_TRUE(fs::is_regular_file(out / "01-M-1" / "inputs" / "traceability.json"));
 }
 
 INSTANTIATE_TEST_SUITE_P(engines, campaign_cli,
