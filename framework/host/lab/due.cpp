@@ -311,7 +311,7 @@ std::vector<due_item> due_assets(store::database& db, std::chrono::sys_seconds n
                 if (!has_days && !has_policy) continue;  // no interval: not scheduled
                 it.overdue = true;
                 it.policy = has_policy ? "" : "fixed";
-                it.reason = "never calibrated: due now";
+                it.reason = "no calibration recorded in the store: due now";
                 if (has_policy) {
                     asset a;
                     a.interval_policy = column_text(r, 5);

@@ -143,6 +143,11 @@ reference_check judge_reference(const bench_reference& ref, const std::optional<
         if (!last || l.utc > last->utc) last = l;
     }
     c.last = last;
+    if (last && !last->from_store && calibrations.empty())
+        c.note = ref.asset + ": no calibration of it is recorded in " + store_name +
+                 "; the bench file's certificate " + last->certificate_number + " of " +
+                 date_of(last->utc) + " is taken as its calibration (`triaxcal due` reads the "
+                 "store alone and lists it as due)";
     if (!last) {
         c.problem = reference_problem::no_valid_calibration;
         c.message = ref.asset + " has no valid calibration: none in " + store_name +
@@ -172,8 +177,9 @@ reference_check judge_reference(const bench_reference& ref, const std::optional<
                       std::to_string(*found->interval_days) + " days";
     }
     if (c.due.utc.empty()) {
-        c.note = ref.asset + " has no due date (no due_dates row, no interval_days); last "
-                 "calibrated: " + describe(*last);
+        c.note += (c.note.empty() ? "" : "; ") + ref.asset +
+                  " has no due date (no due_dates row, no interval_days); last calibrated: " +
+                  describe(*last);
         return c;
     }
     if (now_utc > c.due.utc) {

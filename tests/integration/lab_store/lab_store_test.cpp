@@ -196,22 +196,25 @@ TEST_P(lab_store_cli, due_lists_what_is_due_with_its_last_result_and_reason) {
     const std::string verdict = shown["calibrations"][0]["verdict"];
     const std::string due_utc = lab::utc_text(lab::utc_seconds(finished) + 365 * 86400.0);
 
-    // Due now: the two assets never calibrated; the one just calibrated is not.
+    // Due now: the three assets with no calibration in the store (the bench's two reference
+    // instruments among them: their bench-file certificates are not in the store); the one just
+    // calibrated is not.
     r = triaxcal_cli({"due", "--db", locator});
     ASSERT_EQ(r.code, 0) << r.err;
     EXPECT_NE(r.out.find("PIEZO-SIM-0001"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("VIB-REF-01"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("LDV-0001"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("DAQ-0007"), std::string::npos) << r.out;
     EXPECT_EQ(r.out.find("MEMS-SIM-0001"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("never calibrated: due now"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("2 assets due by "), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find(" (2 overdue) in "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("no calibration recorded in the store: due now"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("3 assets due by "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(" (3 overdue) in "), std::string::npos) << r.out;
 
     // Within 400 days: the calibrated one too, with its last result and the reason.
     r = triaxcal_cli({"due", "--within", "400d", "--db", locator, "--format", "json"});
     ASSERT_EQ(r.code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
-    ASSERT_EQ(j["assets"].size(), 3u) << r.out;
-    const auto& mems = j["assets"][2];
+    ASSERT_EQ(j["assets"].size(), 4u) << r.out;
+    const auto& mems = j["assets"][3];
     EXPECT_EQ(mems["asset"], "MEMS-SIM-0001");
     EXPECT_EQ(mems["due_utc"], due_utc);
     EXPECT_EQ(mems["overdue"], false);
@@ -230,8 +233,9 @@ TEST_P(lab_store_cli, due_lists_what_is_due_with_its_last_result_and_reason) {
     // A retired asset is not due.
     ASSERT_EQ(triaxcal_cli({"asset", "retire", "PIEZO-SIM-0001", "--db", locator}).code, 0);
     r = triaxcal_cli({"due", "--db", locator, "--format", "json"});
-    ASSERT_EQ(nlohmann::json::parse(r.out)["assets"].size(), 1u) << r.out;
-    EXPECT_EQ(nlohmann::json::parse(r.out)["assets"][0]["asset"], "VIB-REF-01");
+    ASSERT_EQ(nlohmann::json::parse(r.out)["assets"].size(), 2u) << r.out;
+    EXPECT_EQ(nlohmann::json::parse(r.out)["assets"][0]["asset"], "DAQ-0007");
+    EXPECT_EQ(nlohmann::json::parse(r.out)["assets"][1]["asset"], "LDV-0001");
 }
 
 TEST_P(lab_store_cli, bad_within_values_and_interval_policies_are_refused_with_nothing_written) {

@@ -197,7 +197,7 @@ TEST_P(due_store, due_assets_selects_by_window_marks_overdue_and_leaves_out_reti
     EXPECT_TRUE(items[0].overdue);
     EXPECT_EQ(items[0].due_utc, "");
     EXPECT_EQ(items[0].calibration_id, 0);
-    EXPECT_EQ(items[0].reason, "never calibrated: due now");
+    EXPECT_EQ(items[0].reason, "no calibration recorded in the store: due now");
     EXPECT_TRUE(items[1].overdue);
     EXPECT_EQ(items[1].due_utc, "2026-03-01T00:00:00Z");
     EXPECT_EQ(items[1].policy, "fixed");
@@ -280,7 +280,8 @@ TEST_P(due_store, a_version_1_store_migrated_to_2_derives_due_dates_until_the_ne
                          "'[]', '{}', 'b', '{}', 'o', '{}', '/r', 'x', '/r/results.json', 'v1', "
                          "'{}', 'old')";
         EXPECT_THROW(database::open(locator), store::store_error);  // older: migrate first
-        EXPECT_EQ(store::migrate(*db).size(), 1u);
+        EXPECT_EQ(store::migrate(*db).size(),
+                  static_cast<std::size_t>(store::latest_schema_version() - 1));  // 2, 3, …
     }
     auto db = database::open(locator);
     const auto d = lab::current_due(*db, "V-1");

@@ -160,8 +160,12 @@ TEST(traceability_rule, the_due_date_is_the_newest_row_else_the_interval) {
     // Neither a row nor an interval: no due date, not refused, and said.
     c = judge(r, asset_of("LDV-1", std::nullopt), {}, std::nullopt, "2040-01-01T00:00:00Z");
     EXPECT_EQ(c.problem, reference_problem::none);
-    EXPECT_EQ(c.note, "LDV-1 has no due date (no due_dates row, no interval_days); last calibrated: "
-                      "certificate PTB-1 of 2026-03-02 (issued by PTB, stated in the bench file)");
+    // And that the certificate stands in for a calibration the store does not have.
+    EXPECT_EQ(c.note, "LDV-1: no calibration of it is recorded in lab.db; the bench file's "
+                      "certificate PTB-1 of 2026-03-02 is taken as its calibration (`triaxcal due` "
+                      "reads the store alone and lists it as due); LDV-1 has no due date (no "
+                      "due_dates row, no interval_days); last calibrated: certificate PTB-1 of "
+                      "2026-03-02 (issued by PTB, stated in the bench file)");
 }
 
 TEST(traceability_rule, the_record_names_the_certificates_and_the_override) {
