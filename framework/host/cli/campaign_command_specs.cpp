@@ -61,4 +61,62 @@ const command_spec& campaign() {
     return s;
 }
 
+namespace {
+
+option_spec within_option() {
+    option_spec o;
+    o.name = "within";
+    o.value_name = "Nd|Nw";
+    o.help = "also the assets due within N days (d) or weeks (w) from now (default 0d: due now)";
+    return o;
+}
+
+/// campaign's options but --format (schedules print what campaigns print).
+std::vector<option_spec> run_options() {
+    std::vector<option_spec> o;
+    for (const auto& x : campaign().options)
+        if (x.name != "format") o.push_back(x);
+    o.push_back(within_option());
+    return o;
+}
+
+}  // namespace
+
+const command_spec& schedule() {
+    static const command_spec s = [] {
+        command_spec c{"schedule",
+                       "Calibrate what is due: run FILE (a campaign file whose DUTs are a query) "
+                       "runs, as a campaign, the assets it selects that are due (--within).",
+                       "run FILE",
+                       "run FILE",
+                       "run FILE",
+                       2,
+                       2,
+                       run_options()};
+        return c;
+    }();
+    return s;
+}
+
+const command_spec& scheduler() {
+    static const command_spec s = [] {
+        command_spec c{"scheduler",
+                       "Keep calibrating what falls due: schedule run FILE now and again every "
+                       "--check-every, until SIGINT or SIGTERM.",
+                       "FILE",
+                       "a campaign file whose DUTs are a query",
+                       "FILE",
+                       1,
+                       1,
+                       run_options()};
+        option_spec every;
+        every.name = "check-every";
+        every.value_name = "Nm|Nh|Nd";
+        every.help = "how often to look for assets due (default 1h; 1m to 30d)";
+        c.options.push_back(every);
+        return c;
+    }();
+    return s;
+}
+
 }  // namespace triaxcal::cli::specs

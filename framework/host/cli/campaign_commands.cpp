@@ -1,18 +1,26 @@
 // `triaxcal campaign` (docs/campaigns.md): the command line around lab/campaign_runner.
 #include "cli/campaign_commands.hpp"
 
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
 #include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <set>
 
 #include "cli/command_specs.hpp"
 #include "cli/commands.hpp"
 #include "cli/summary.hpp"
+#include "cli/schedule_commands.hpp"
 #include "cli/traceability_guard.hpp"
 #include "lab/campaign_file.hpp"
 #include "lab/campaign_runner.hpp"
 #include "lab/campaign_store.hpp"
 #include "lab/campaign_summary.hpp"
+#include "lab/due.hpp"
+#include "lab/intervals.hpp"
 #include "procedure/loader.hpp"
 #include "recordset/sha256.hpp"
 #include "sequencer/resume_inputs.hpp"
@@ -129,7 +137,171 @@ int refusing(std::ostream& err, const std::function<int()>& body) {
     }
 }
 
+/// Starts the campaign `def` over `items` (resolved and checked, the guard passed): refuses an
+/// id that exists, a non-empty --out and a campaign another process holds; then creates it and
+/// runs it. `campaign run` and `schedule run` start campaigns this way.
+int start_campaign(store::database& store_db, registry::plugin_registry& plugins,
+                   const lab::campaign_definition& def, const std::vector<lab::campaign_item>& items,
+                   const traceability_outcome& trace, const fs::path& out_given,
+                   const arguments& a, std::istream& in, std::ostream& out, std::ostream& err) {
+    store::database* db = &store_db;
+    return refusing(err, [&] {
+        if (const auto old = lab::find_campaign(*db, def.id)) throw_exists(*db, *old);
+        const fs::path dir = out_given.empty() ? default_campaign_dir(def.id) : out_given;
+        std::error_code ec;
+        const bool existed = fs::exists(dir, ec);
+        if (existed && fs::is_directory(dir, ec) && !fs::is_empty(dir, ec))
+            throw lab::campaign_refused(dir.string() + " is not empty; a campaign starts "
+                                        "in a new or empty --out: nothing done");
+        lab::campaign_row row = lab::new_campaign(def, items, dir, a.number("seed", 1));
+        std::unique_ptr<lab::campaign_lock> lock;
+        try {
+            lock = std::make_unique<lab::campaign_lock>(*db, def.id, dir);
+            lab::create_campaign(*db, row);
+        } catch (...) {
+            lock.reset();
+            if (!existed) {  // leave nothing behind: the directory and its lock file
+                fs::remove(dir / "campaign.lock", ec);
+                fs::remove(dir, ec);
+            }
+            // Another process created it between the check and the insert.
+            if (const auto other = lab::find_campaign(*db, def.id)) throw_exists(*db, *other);
+            throw;
+        }
+        out << "triaxcal " << TRIAXCAL_VERSION << ": campaign " << def.id
+            << (def.name.empty() ? "" : " \"" + def.name + "\"") << ", " << items.size()
+            << (items.size() == 1 ? " DUT" : " DUTs") << ", output " << row.out_dir
+            << ", store " << store::printable_locator(db->locator()) << '\n';
+        return lab::run_campaign(*db, plugins, def, row, settings_of(a, trace, in, out, err),
+                                 in, out, err);
+    });
+}
+
+std::string utc_stamp() {
+    const std::time_t t = std::time(nullptr);
+    std::tm tm{};
+    gmtime_r(&t, &tm);
+    char buf[32];
+    std::strftime(buf, sizeof buf, "%Y%m%dT%H%M%SZ", &tm);
+    return buf;
+}
+
+/// One pass of a schedule (docs/campaigns.md, "Schedules"): the DUTs the campaign file selects,
+/// narrowed to those due within --within, run as the campaign "<id>-<UTC time>" into `out_dir`
+/// ("" = campaigns/<that id>); nothing when none is due.
+int schedule_once(const std::string& file, const arguments& a, const fs::path& out_dir,
+                  std::istream& in, std::ostream& out, std::ostream& err) {
+    const std::chrono::seconds within = parse_within(a.option("within", "0d"));
+    registry::plugin_registry plugins(registry::plugin_registry::default_search_path());
+    lab::campaign_definition def = lab::read_campaign_file(file, plugins);
+    auto db = store::database::open(a.option("db"), store::schema_check::current,
+                                    store::creation::refused);
+    const auto now = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
+    std::set<std::string> due;
+    for (const auto& d : lab::due_assets(*db, now, within)) due.insert(d.asset_id);
+    const auto selected = lab::resolve_campaign_items(*db, def);
+    std::vector<lab::campaign_item> items;
+    for (auto it : selected)
+        if (due.count(it.asset_id)) {
+            it.position = static_cast<int>(items.size()) + 1;
+            items.push_back(std::move(it));
+        }
+    const std::string by = lab::utc_text(static_cast<double>((now + within).time_since_epoch().count()));
+    if (items.empty()) {
+        out << "schedule " << def.id << ": nothing due by " << by << " among the "
+            << selected.size() << (selected.size() == 1 ? " asset" : " assets") << " it selects in "
+            << store::printable_locator(db->locator()) << '\n';
+        return static_cast<int>(sequencer::exit_pass);
+    }
+    lab::check_campaign_inputs(plugins, def, items);
+    const traceability_outcome trace = guard_campaign(def, plugins, a, out);
+    def.id += "-" + utc_stamp();
+    const fs::path dir = out_dir.empty() ? fs::path("campaigns") / def.id : out_dir;
+    out << "schedule " << file << ": " << items.size() << " of " << selected.size()
+        << (selected.size() == 1 ? " asset" : " assets") << " due by " << by << ", campaign "
+        << def.id << '\n';
+    return start_campaign(*db, plugins, def, items, trace, dir, a, in, out, err);
+}
+
+volatile std::sig_atomic_t stop_requested = 0;
+extern "C" void request_stop(int) { stop_requested = 1; }
+
+/// The seconds of a --check-every value: digits then m, h or d; 1 minute to 30 days.
+std::chrono::seconds parse_period(const std::string& text) {
+    const std::string expected =
+        "--check-every: expects a whole number of minutes, hours or days such as 30m, 1h or 1d "
+        "(1m to 30d), got \"" + text + "\"";
+    if (text.size() < 2 || text.size() > 8) throw usage_error(expected);
+    const char unit = text.back();
+    const std::string digits = text.substr(0, text.size() - 1);
+    if (digits.find_first_not_of("0123456789") != std::string::npos || digits.front() == '0')
+        throw usage_error(expected);
+    const long long per = unit == 'm' ? 60 : unit == 'h' ? 3600 : unit == 'd' ? 86400 : 0;
+    if (per == 0) throw usage_error(expected);
+    const long long s = std::stoll(digits) * per;
+    if (s < 60 || s > 30 * 86400) throw usage_error(expected);
+    return std::chrono::seconds(s);
+}
+
 }  // namespace
+
+int schedule(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+             std::ostream& err) {
+    return with_arguments(specs::schedule(), args, out, err, [&](const arguments& a) {
+        if (a.positional[0] != "run")
+            throw usage_error("unknown schedule action \"" + a.positional[0] + "\": expected run FILE");
+        return schedule_once(a.positional[1], a, a.option("out"), in, out, err);
+    });
+}
+
+int scheduler(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
+              std::ostream& err) {
+    return with_arguments(specs::scheduler(), args, out, err, [&](const arguments& a) {
+        const std::chrono::seconds every = parse_period(a.option("check-every", "1h"));
+        parse_within(a.option("within", "0d"));  // a bad value is refused before the first pass
+        const fs::path parent = a.option("out").empty() ? fs::path("campaigns") : fs::path(a.option("out"));
+        struct sigaction sa {};
+        sa.sa_handler = request_stop;
+        sigemptyset(&sa.sa_mask);
+        stop_requested = 0;
+        out << "triaxcal " << TRIAXCAL_VERSION << ": scheduler of " << a.positional[0]
+            << ", checking every " << a.option("check-every", "1h") << ", campaigns under "
+            << parent.string() << '\n';
+        for (;;) {
+            // Between passes SIGINT and SIGTERM end the scheduler; during a run, the run's own
+            // handling brings the bench to its safe state and the run ends aborted.
+            sigaction(SIGINT, &sa, nullptr);
+            sigaction(SIGTERM, &sa, nullptr);
+            if (stop_requested) break;
+            int code = sequencer::exit_pass;
+            try {
+                code = schedule_once(a.positional[0], a, parent / ("pass-" + utc_stamp()), in,
+                                     out, err);
+            } catch (const usage_error&) {
+                throw;
+            } catch (const error& e) {
+                err << "error: " << e.what() << '\n';
+                code = sequencer::exit_error;
+            }
+            out.flush();
+            if (code == sequencer::exit_unsafe || code == sequencer::exit_aborted) {
+                out << "scheduler: stopped: "
+                    << (code == sequencer::exit_unsafe ? "the bench may not be safe"
+                                                       : "a run was aborted")
+                    << " (exit code " << code << ")\n";
+                return code;
+            }
+            sigaction(SIGINT, &sa, nullptr);
+            sigaction(SIGTERM, &sa, nullptr);
+            for (auto waited = std::chrono::seconds(0); waited < every && !stop_requested;
+                 waited += std::chrono::seconds(1))
+                ::sleep(1);
+            if (stop_requested) break;
+        }
+        out << "scheduler: stopped by signal between passes; no run was in progress\n";
+        return static_cast<int>(sequencer::exit_pass);
+    });
+}
 
 int campaign(const std::vector<std::string>& args, std::istream& in, std::ostream& out,
              std::ostream& err) {
@@ -146,37 +318,7 @@ int campaign(const std::vector<std::string>& args, std::istream& in, std::ostrea
             const auto items = lab::resolve_campaign_items(*db, def);
             lab::check_campaign_inputs(plugins, def, items);
             const traceability_outcome trace = guard_campaign(def, plugins, a, out);
-            return refusing(err, [&] {
-                if (const auto old = lab::find_campaign(*db, def.id)) throw_exists(*db, *old);
-                const fs::path dir =
-                    a.option("out").empty() ? default_campaign_dir(def.id) : fs::path(a.option("out"));
-                std::error_code ec;
-                const bool existed = fs::exists(dir, ec);
-                if (existed && fs::is_directory(dir, ec) && !fs::is_empty(dir, ec))
-                    throw lab::campaign_refused(dir.string() + " is not empty; a campaign starts "
-                                                "in a new or empty --out: nothing done");
-                lab::campaign_row row = lab::new_campaign(def, items, dir, a.number("seed", 1));
-                std::unique_ptr<lab::campaign_lock> lock;
-                try {
-                    lock = std::make_unique<lab::campaign_lock>(*db, def.id, dir);
-                    lab::create_campaign(*db, row);
-                } catch (...) {
-                    lock.reset();
-                    if (!existed) {  // leave nothing behind: the directory and its lock file
-                        fs::remove(dir / "campaign.lock", ec);
-                        fs::remove(dir, ec);
-                    }
-                    // Another process created it between the check and the insert.
-                    if (const auto other = lab::find_campaign(*db, def.id)) throw_exists(*db, *other);
-                    throw;
-                }
-                out << "triaxcal " << TRIAXCAL_VERSION << ": campaign " << def.id
-                    << (def.name.empty() ? "" : " \"" + def.name + "\"") << ", " << items.size()
-                    << (items.size() == 1 ? " DUT" : " DUTs") << ", output " << row.out_dir
-                    << ", store " << store::printable_locator(db->locator()) << '\n';
-                return lab::run_campaign(*db, plugins, def, row, settings_of(a, trace, in, out, err),
-                                         in, out, err);
-            });
+            return start_campaign(*db, plugins, def, items, trace, a.option("out"), a, in, out, err);
         }
         if (action == "resume") {
             require_count(a, 2, "campaign resume takes a campaign ID");

@@ -187,7 +187,7 @@ const command_spec& version() {
 std::vector<const command_spec*> all() {
     return {&run(),     &validate(), &analyze(), &budget(), &compare(), &report(),
             &plugins(), &version(),  &asset(),   &history(), &db(),
-            &campaign(), &due()};
+            &campaign(), &due(), &schedule(), &scheduler()};
 }
 
 const command_spec* find(const std::string& name) {

@@ -20,6 +20,9 @@ const command_spec& history();
 const command_spec& db();
 /// `campaign` (cli/campaign_command_specs.cpp).
 const command_spec& campaign();
+/// `schedule run FILE` and `scheduler FILE`: the campaign of what is due (same file).
+const command_spec& schedule();
+const command_spec& scheduler();
 const command_spec& due();  // cli/schedule_commands.cpp
 /// --db PATH|URL, as every lab-store command takes it.
 option_spec db_option();

@@ -76,6 +76,8 @@ commands:
       qualification campaigns: each DUT in turn, recorded in the store, and a summary
   due [--within 30d|12w] [--format table|json]
       the assets due or overdue for recalibration, their last result and what set the date
+  schedule run FILE [--within 30d] [--yes] | scheduler FILE [--check-every 1h] [--yes]
+      calibrate, as a campaign, the assets of a campaign file that are due (once, or as they fall due)
 
 exit codes: 0 pass (or conditional pass, inconclusive, or no limits), 1 fail or conditional fail, 2 invalid input or command line, 3 aborted, 4 error,
   5 error and the bench may NOT be in its safe state
@@ -347,6 +349,8 @@ int main(const std::vector<std::string>& args, std::istream& in, std::ostream& o
     if (cmd == "db") return db(rest, out, err);
     if (cmd == "campaign") return campaign(rest, in, out, err);  // cli/campaign_commands.cpp
     if (cmd == "due") return due(rest, out, err);  // cli/schedule_commands.cpp
+    if (cmd == "schedule") return schedule(rest, in, out, err);    // cli/campaign_commands.cpp
+    if (cmd == "scheduler") return scheduler(rest, in, out, err);  // cli/campaign_commands.cpp
     if (cmd == "version" || cmd == "--version") {
         return with_arguments(specs::version(), rest, out, err, [&](const arguments&) {
             out << "triaxcal " << TRIAXCAL_VERSION << '\n';

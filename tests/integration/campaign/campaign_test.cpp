@@ -374,6 +374,68 @@ TEST_P(campaign_cli, a_reference_that_fails_the_traceability_guard_refuses_the_c
     EXPECT_TRUE(fs::is_regular_file(out / "01-M-1" / "inputs" / "traceability.json"));
 }
 
+// A schedule (docs/campaigns.md, "Schedules"): the DUTs a campaign file's query selects, narrowed
+// to those due, run as a campaign of their own; then nothing is due; the scheduler keeps looking
+// and stops on SIGTERM between passes.
+TEST_P(campaign_cli, a_schedule_runs_what_is_due_and_then_nothing) {
+    std::ofstream(dir / "first.yaml")
+        << "format: triaxcal-campaign/1\nid: F-1\nduts: [M-1]\n"
+           "dut_files:\n  MEMS-3A: " << it::source("examples/duts/mems-sim.yaml") << "\n"
+           "procedure: sweep.yaml\nbench: " << it::source("examples/benches/sim.yaml") << "\n";
+    auto r = triaxcal_cli({"campaign", "run", (dir / "first.yaml").string(), "--yes", "--quiet",
+                           "--db", locator, "--out", (dir / "first").string()});
+    ASSERT_EQ(r.code, 0) << r.out << r.err;
+    std::ofstream(dir / "schedule.yaml")
+        << "format: triaxcal-campaign/1\nid: S\nduts: {query: {location: sim bench}}\n"
+           "dut_files:\n  MEMS-3A: " << it::source("examples/duts/mems-sim.yaml") << "\n"
+           "  MEMS-3B: low-syy.yaml\n"
+           "procedure: sweep.yaml\nbench: " << it::source("examples/benches/sim.yaml") << "\n"
+           "limits: {main_tolerance_percent: 3}\n";
+    // M-1 was just calibrated (due in 365 d); M-2 and M-3 never were: due now.
+    r = triaxcal_cli({"schedule", "run", (dir / "schedule.yaml").string(), "--yes", "--quiet",
+                      "--db", locator, "--out", (dir / "pass1").string()});
+    EXPECT_EQ(r.code, 1) << r.out << r.err;  // M-3 fails its limits
+    EXPECT_NE(r.out.find(": 2 of 3 assets due by "), std::string::npos) << r.out;
+    const auto summary = it::read_json(dir / "pass1" / "campaign-summary.json");
+    EXPECT_EQ(summary["items"], 2);
+    EXPECT_TRUE(fs::is_directory(dir / "pass1" / "01-M-2"));
+    EXPECT_TRUE(fs::is_directory(dir / "pass1" / "02-M-3"));
+    EXPECT_EQ(calibration_rows(), 3);
+    // Within 400 days M-1 is due too; now nothing is.
+    r = triaxcal_cli({"schedule", "run", (dir / "schedule.yaml").string(), "--yes", "--quiet",
+                      "--db", locator, "--out", (dir / "pass2").string()});
+    EXPECT_EQ(r.code, 0) << r.out << r.err;
+    EXPECT_NE(r.out.find("schedule S: nothing due by "), std::string::npos) << r.out;
+    EXPECT_FALSE(fs::exists(dir / "pass2"));
+    EXPECT_EQ(calibration_rows(), 3);
+    r = triaxcal_cli({"schedule", "run", (dir / "schedule.yaml").string(), "--within", "1x",
+                      "--db", locator});
+    EXPECT_EQ(r.code, 2);
+    EXPECT_NE(r.err.find("--within"), std::string::npos) << r.err;
+
+    // The scheduler: a pass (nothing due), then SIGTERM while it waits.
+    child c = spawn({"scheduler", (dir / "schedule.yaml").string(), "--yes", "--quiet",
+                     "--check-every", "1m", "--db", locator, "--out", (dir / "sched").string()});
+    char buf[4096];
+    while (c.seen.find("nothing due by ") == std::string::npos) {
+        const ssize_t got = ::read(c.from, buf, sizeof buf);
+        if (got <= 0) break;
+        c.seen.append(buf, static_cast<std::size_t>(got));
+    }
+    EXPECT_NE(c.seen.find("schedule S: nothing due by "), std::string::npos) << c.seen;
+    ::kill(c.pid, SIGTERM);
+    int status = 0;
+    ASSERT_EQ(::waitpid(c.pid, &status, 0), c.pid);
+    for (ssize_t got; (got = ::read(c.from, buf, sizeof buf)) > 0;)
+        c.seen.append(buf, static_cast<std::size_t>(got));
+    ASSERT_TRUE(WIFEXITED(status)) << c.seen;
+    EXPECT_EQ(WEXITSTATUS(status), 0) << c.seen;
+    EXPECT_NE(c.seen.find("scheduler: stopped by signal between passes"), std::string::npos) << c.seen;
+    ::close(c.to);
+    ::close(c.from);
+    EXPECT_EQ(calibration_rows(), 3);
+}
+
 INSTANTIATE_TEST_SUITE_P(engines, campaign_cli,
                          testing::Values(engine_param::sqlite, engine_param::postgresql), engine_name);
 
