@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <optional>
 #include <ostream>
 
 #include "lab/calibrations.hpp"
@@ -365,25 +366,15 @@ int run_campaign(store::database& db, registry::plugin_registry& plugins,
         } catch (const aborted& e) {
             return stop(sequencer::exit_aborted, std::string("aborted: ") + e.what());
         }
-        if (is_lua(def)) {
-            const std::string dut = dut_file_for(item.dut_file, item.asset_id, out_dir);
-            const lua::procedure_request r = lua_request(def, dut);
-            const lua::procedure_plan plan = lua::plan_procedure(plugins, r);
-            sequencer::run_settings rs;
-            rs.console = s.console;
-            rs.monte_carlo = s.monte_carlo;
-            rs.traceability = s.traceability;
-            rs.override_note = s.override_note;
-            rs.out_dir = dir;
-            rs.seed = row.seed + static_cast<unsigned long long>(item.position) - 1;
-            item.run_dir = dir.string();
-            item.started_utc = store::now_utc();
-            item.status = "running";
-            start_item(db, row.id, item);
-            out << "  " << plan.step_count() << " steps, " << plan.bench_time_s()
-                << " s of bench time (planned), seed " << rs.seed << ", output " << dir.string() << '\n';
-            const sequencer::run_outcome outcome =
-                as_run_outcome(lua::run_procedure(plugins, r, plan, rs, in, out, err));
+        // The settings of this DUT's run (Lua or YAML), and what follows it: its calibration and
+        // verdict recorded, or the campaign stopped (a run that did not finish, an unsafe bench).
+        sequencer::run_settings rs;
+        rs.console = s.console;
+        rs.monte_carlo = s.monte_carlo;
+        rs.traceability = s.traceability;
+        rs.override_note = s.override_note;
+        rs.out_dir = dir;
+        const auto after_run = [&](const sequencer::run_outcome& outcome) -> std::optional<int> {
             if (s.print_run) s.print_run(outcome, dir);
             if (!fs::is_regular_file(dir / "results.json", ec))
                 return stop(outcome.code == sequencer::exit_pass || outcome.code == sequencer::exit_fail
@@ -395,15 +386,25 @@ int run_campaign(store::database& db, registry::plugin_registry& plugins,
                 worst_error = outcome.code;
             record_item(db, row, item, dir, s, out);
             if (!outcome.bench_safe) return stop(sequencer::exit_unsafe, "the bench may not be safe");
+            return std::nullopt;
+        };
+        if (is_lua(def)) {
+            const std::string dut = dut_file_for(item.dut_file, item.asset_id, out_dir);
+            const lua::procedure_request r = lua_request(def, dut);
+            const lua::procedure_plan plan = lua::plan_procedure(plugins, r);
+            rs.seed = row.seed + static_cast<unsigned long long>(item.position) - 1;
+            item.run_dir = dir.string();
+            item.started_utc = store::now_utc();
+            item.status = "running";
+            start_item(db, row.id, item);
+            out << "  " << plan.step_count() << " steps, " << plan.bench_time_s()
+                << " s of bench time (planned), seed " << rs.seed << ", output " << dir.string() << '\n';
+            if (const auto code = after_run(
+                    as_run_outcome(lua::run_procedure(plugins, r, plan, rs, in, out, err))))
+                return *code;
             continue;
         }
         sequencer::run_inputs inputs;
-        sequencer::run_settings rs;
-        rs.console = s.console;
-        rs.monte_carlo = s.monte_carlo;
-        rs.traceability = s.traceability;
-        rs.override_note = s.override_note;
-        rs.out_dir = dir;
         std::vector<std::string> differences;
         if (resume) {
             const auto src = sequencer::resume_inputs(dir);
@@ -423,19 +424,8 @@ int run_campaign(store::database& db, registry::plugin_registry& plugins,
         out << "  " << inputs.steps.steps.size() << " steps, " << inputs.steps.total_bench_time_s()
             << " s of bench time, seed " << rs.seed << ", output " << dir.string() << '\n';
         for (const auto& note : differences) out << "  note: " << note << '\n';
-        const sequencer::run_outcome outcome =
-            sequencer::execute_run(plugins, inputs, rs, in, out, err);
-        if (s.print_run) s.print_run(outcome, dir);
-        if (!fs::is_regular_file(dir / "results.json", ec))
-            return stop(outcome.code == sequencer::exit_pass || outcome.code == sequencer::exit_fail
-                            ? static_cast<int>(sequencer::exit_error)
-                            : outcome.code,
-                        "the run of " + item.asset_id + " did not finish (its records are kept in " +
-                            dir.string() + ")");
-        if (outcome.code != sequencer::exit_pass && outcome.code != sequencer::exit_fail)
-            worst_error = outcome.code;
-        record_item(db, row, item, dir, s, out);
-        if (!outcome.bench_safe) return stop(sequencer::exit_unsafe, "the bench may not be safe");
+        if (const auto code = after_run(sequencer::execute_run(plugins, inputs, rs, in, out, err)))
+            return *code;
     }
     set_campaign_status(db, row.id, "finished");
     row.status = "finished";

@@ -81,7 +81,7 @@ std::vector<calibration_record> history_for(store::database& db, const std::stri
     return out;
 }
 
-std::optional<due_entry> newest_row(store::database& db, const std::string& asset_id) {
+std::optional<due_entry> newest_row_of(store::database& db, const std::string& asset_id) {
     soci::rowset<soci::row> rows =
         (db.session().prepare << "SELECT id, due_utc, policy, reason, calibration_id, set_utc "
                                  "FROM due_dates WHERE asset_id = :a "
@@ -137,9 +137,14 @@ std::vector<std::string> instrument_asset_ids(const std::string& instruments_jso
     return ids;
 }
 
+std::optional<due_entry> newest_due_entry(store::database& db, const std::string& asset_id) {
+    return store::guarded(db, "reading the due dates of " + asset_id,
+                          [&] { return newest_row_of(db, asset_id); });
+}
+
 std::optional<due_entry> current_due(store::database& db, const std::string& asset_id) {
     return store::guarded(db, "reading the due date of " + asset_id, [&]() -> std::optional<due_entry> {
-        if (auto e = newest_row(db, asset_id)) return e;
+        if (auto e = newest_row_of(db, asset_id)) return e;
         long long days = 0, cal = 0;
         soci::indicator days_ind = soci::i_null, cal_ind = soci::i_null;
         std::string finished;
@@ -195,7 +200,7 @@ std::optional<due_entry> store_due(store::database& db, const std::string& asset
             soci::use(cal, cal_ind), soci::use(e.set_utc), soci::into(e.id);
         // The current one is the newest by (set_utc, id): this row, unless another bench with
         // a clock ahead of ours wrote a later set_utc.
-        const std::optional<due_entry> newest = newest_row(db, asset_id);
+        const std::optional<due_entry> newest = newest_row_of(db, asset_id);
         db.session() << "UPDATE assets SET current_due_id = :id, current_due_utc = :due WHERE id = :a",
             soci::use(newest->id), soci::use(newest->due_utc), soci::use(asset_id);
         return e;

@@ -27,6 +27,8 @@ struct due_entry {
 /// calibrations and an interval_days: the last calibration's finished_utc + interval_days
 /// (stored false). Nothing otherwise (no calibration, or no interval at all).
 std::optional<due_entry> current_due(store::database& db, const std::string& asset_id);
+/// The newest due_dates row of `asset_id` alone (by set_utc, then id), none derived.
+std::optional<due_entry> newest_due_entry(store::database& db, const std::string& asset_id);
 
 /// Computes `asset_id`'s due date from its policy (or its interval_days), its calibrations and,
 /// for an in-use policy, the runs recorded since that named it as an instrument; stores it as a

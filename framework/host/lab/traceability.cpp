@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <regex>
 
+#include "lab/due.hpp"
 #include "triaxcal/yaml_check.hpp"
 
 namespace triaxcal::lab {
@@ -191,17 +192,10 @@ reference_check judge_reference(const bench_reference& ref, const std::optional<
 }
 
 std::optional<due_row> newest_due_row(store::database& db, const std::string& asset_id) {
-    return store::guarded(db, "reading the due dates of " + asset_id, [&]() -> std::optional<due_row> {
-        soci::rowset<soci::row> rows =
-            (db.session().prepare << "SELECT id, due_utc, policy, reason, set_utc FROM due_dates "
-                                     "WHERE asset_id = :a ORDER BY set_utc DESC, id DESC LIMIT 1",
-             soci::use(asset_id));
-        for (const auto& r : rows)
-            return due_row{store::column_integer(r, 0), store::column_text(r, 1),
-                           store::column_text(r, 2), store::column_text(r, 3),
-                           store::column_text(r, 4)};
-        return std::nullopt;
-    });
+    // The one reading of the due dates (lab/due.cpp), as the schedules keep them.
+    const std::optional<due_entry> e = newest_due_entry(db, asset_id);
+    if (!e) return std::nullopt;
+    return due_row{e->id, e->due_utc, e->policy, e->reason, e->set_utc};
 }
 
 std::vector<reference_check> check_references(store::database& db,
