@@ -18,5 +18,6 @@ if [ ! -f "$BUILD/build.ninja" ] || ! grep -q -- "-fno-sanitize=vptr" "$BUILD/CM
 fi
 cmake --build "$BUILD" -j2 ${TRIAXCAL_ASAN_TARGETS:+--target $TRIAXCAL_ASAN_TARGETS}
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=0:fast_unwind_on_malloc=0}"
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$TOP/tools/lsan.supp:print_suppressions=0}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 ctest --test-dir "$BUILD" -j2 --output-on-failure --timeout 3600 "$@"
