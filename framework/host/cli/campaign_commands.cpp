@@ -8,6 +8,7 @@
 #include <ctime>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 #include <set>
 
 #include "cli/command_specs.hpp"
@@ -196,6 +197,23 @@ int schedule_once(const std::string& file, const arguments& a, const fs::path& o
     lab::campaign_definition def = lab::read_campaign_file(file, plugins);
     auto db = store::database::open(a.option("db"), store::schema_check::current,
                                     store::creation::refused);
+    // One pass of a schedule at a time, from selection to the end of its campaign: two passes
+    // at once (the timer and a hand-started one, two schedulers) would calibrate the same
+    // assets twice. The lock is a file beside a SQLite store (or under the campaigns' directory)
+    // and, on PostgreSQL, an advisory lock every bench sharing the server sees.
+    std::unique_ptr<lab::campaign_lock> pass;
+    const fs::path lock_dir =
+        (db->kind() == store::engine::sqlite
+             ? fs::absolute(db->locator()).parent_path()
+             : (out_dir.empty() ? fs::path("campaigns") : out_dir.parent_path())) /
+        "schedule-locks" / sequencer::sanitised_dir_name(def.id);
+    try {
+        pass = std::make_unique<lab::campaign_lock>(*db, "schedule " + def.id, lock_dir);
+    } catch (const lab::campaign_refused& e) {
+        err << "error: schedule " << def.id << ": another pass of it is running (" << e.what()
+            << ")\n";
+        return static_cast<int>(sequencer::exit_invalid);
+    }
     const auto now = std::chrono::floor<std::chrono::seconds>(std::chrono::system_clock::now());
     std::set<std::string> due;
     for (const auto& d : lab::due_assets(*db, now, within)) due.insert(d.asset_id);

@@ -436,6 +436,30 @@ TEST_P(campaign_cli, a_schedule_runs_what_is_due_and_then_nothing) {
     EXPECT_EQ(calibration_rows(), 3);
 }
 
+// Two passes of one schedule at once would calibrate the same assets twice: while one waits at
+// its first swap prompt, a second is refused with nothing done.
+TEST_P(campaign_cli, a_second_pass_of_a_schedule_at_the_same_time_is_refused) {
+    std::ofstream(dir / "schedule.yaml")
+        << "format: triaxcal-campaign/1\nid: S\nduts: {query: {location: sim bench}}\n"
+           "dut_files:\n  MEMS-3A: " << it::source("examples/duts/mems-sim.yaml") << "\n"
+           "  MEMS-3B: low-syy.yaml\n"
+           "procedure: sweep.yaml\nbench: " << it::source("examples/benches/sim.yaml") << "\n";
+    child first = spawn({"schedule", "run", (dir / "schedule.yaml").string(), "--quiet", "--db",
+                         locator, "--out", (dir / "pass1").string()});
+    ASSERT_TRUE(first.wait_prompts(1)) << first.seen;  // "DUT 1/3: put M-1 on the fixture"
+    const auto r = triaxcal_cli({"schedule", "run", (dir / "schedule.yaml").string(), "--yes",
+                                 "--quiet", "--db", locator, "--out", (dir / "pass2").string()});
+    EXPECT_EQ(r.code, 2) << r.out << r.err;
+    EXPECT_NE(r.err.find("schedule S: another pass of it is running"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(dir / "pass2"));
+    ::kill(first.pid, SIGKILL);
+    int status = 0;
+    ::waitpid(first.pid, &status, 0);
+    ::close(first.to);
+    ::close(first.from);
+    EXPECT_EQ(calibration_rows(), 0);
+}
+
 INSTANTIATE_TEST_SUITE_P(engines, campaign_cli,
                          testing::Values(engine_param::sqlite, engine_param::postgresql), engine_name);
 
