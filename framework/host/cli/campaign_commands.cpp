@@ -287,7 +287,8 @@ int scheduler(const std::vector<std::string>& args, std::istream& in, std::ostre
             << parent.string() << '\n';
         for (;;) {
             // Between passes SIGINT and SIGTERM end the scheduler; during a run, the run's own
-            // handling brings the bench to its safe state and the run ends aborted.
+            // handling brings the bench to its safe state and the run ends aborted (each run
+            // puts this handler back when it ends).
             sigaction(SIGINT, &sa, nullptr);
             sigaction(SIGTERM, &sa, nullptr);
             if (stop_requested) break;
@@ -309,8 +310,14 @@ int scheduler(const std::vector<std::string>& args, std::istream& in, std::ostre
                     << " (exit code " << code << ")\n";
                 return code;
             }
-            sigaction(SIGINT, &sa, nullptr);
-            sigaction(SIGTERM, &sa, nullptr);
+            if (stop_requested) {
+                // The signal came during the pass but outside its runs (selecting, recording):
+                // the pass went on until it ended.
+                out << "scheduler: stopped by a signal received during a pass; the pass has "
+                       "ended (exit code "
+                    << code << ")\n";
+                return code;
+            }
             for (auto waited = std::chrono::seconds(0); waited < every && !stop_requested;
                  waited += std::chrono::seconds(1))
                 ::sleep(1);
