@@ -318,6 +318,9 @@ int scheduler(const std::vector<std::string>& args, std::istream& in, std::ostre
                     << code << ")\n";
                 return code;
             }
+            out << "scheduler: next pass at "
+                << lab::utc_text(static_cast<double>(std::time(nullptr) + every.count())) << '\n';
+            out.flush();
             for (auto waited = std::chrono::seconds(0); waited < every && !stop_requested;
                  waited += std::chrono::seconds(1))
                 ::sleep(1);

@@ -417,12 +417,13 @@ TEST_P(campaign_cli, a_schedule_runs_what_is_due_and_then_nothing) {
     child c = spawn({"scheduler", (dir / "schedule.yaml").string(), "--yes", "--quiet",
                      "--check-every", "1m", "--db", locator, "--out", (dir / "sched").string()});
     char buf[4096];
-    while (c.seen.find("nothing due by ") == std::string::npos) {
+    while (c.seen.find("scheduler: next pass at ") == std::string::npos) {  // the pass is over
         const ssize_t got = ::read(c.from, buf, sizeof buf);
         if (got <= 0) break;
         c.seen.append(buf, static_cast<std::size_t>(got));
     }
     EXPECT_NE(c.seen.find("schedule S: nothing due by "), std::string::npos) << c.seen;
+    EXPECT_NE(c.seen.find("scheduler: next pass at "), std::string::npos) << c.seen;
     ::kill(c.pid, SIGTERM);
     int status = 0;
     ASSERT_EQ(::waitpid(c.pid, &status, 0), c.pid);
